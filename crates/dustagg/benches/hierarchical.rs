@@ -5,11 +5,11 @@
 //! `cargo bench -p dustagg --bench hierarchical` runs the whole column (each case in its own
 //! process, for an honest peak memory); `-- 256` runs only N_p = 256.
 
-use dustagg::growth::sequential::Stop;
+use dustagg::growth::Stop;
 mod common;
 use common::Tenths;
 
-use dustagg::growth::{grow, GrowthParams, ProjectileKind};
+use dustagg::growth::{grow_with, GrowthParams, Grown, ProjectileKind};
 use std::time::Instant;
 
 /// Table agg-mass, PCA column: (N_p, final N / N_p).
@@ -62,7 +62,7 @@ fn main() {
     for (np, k) in cases {
         let params = GrowthParams::hierarchical(ProjectileKind::Pca, np, Stop::Projectiles(k), 1);
         let tenths = Tenths::new();
-        let (aggregate, _) = grow(&params, &tenths).expect("valid parameters");
+        let Grown { aggregate, .. } = grow_with(&params, &tenths).expect("valid parameters");
         let wall = tenths.start.elapsed().as_secs_f64();
         let n = aggregate.len() as u64;
         let peak = peak_rss_bytes().unwrap_or(0);

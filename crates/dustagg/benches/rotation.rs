@@ -5,17 +5,17 @@
 //! `cargo bench -p dustagg --bench rotation` runs N_p = 1 (40,300 projectiles) and N_p = 256
 //! CCA projectiles (245), the table's sizes; `-- x10` runs ten times as many projectiles.
 
-use dustagg::growth::sequential::Stop;
+use dustagg::growth::Stop;
 mod common;
 use common::Tenths;
 
-use dustagg::growth::{grow, GrowthParams, ProjectileKind};
+use dustagg::growth::{grow_with, GrowthParams, ProjectileKind};
 
 /// Grows `params` and returns the wall time and, per tenth of the final mass, the target size
 /// at its end and the milliseconds per collision within it.
 fn run(params: &GrowthParams, projectile_size: u64) -> (f64, Vec<(u64, f64)>) {
     let tenths = Tenths::new();
-    grow(params, &tenths).expect("valid parameters");
+    grow_with(params, &tenths).expect("valid parameters");
     let wall = tenths.start.elapsed().as_secs_f64();
     let marks = tenths.marks();
     let mut costs = Vec::new();

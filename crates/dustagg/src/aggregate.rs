@@ -1,9 +1,9 @@
 //! `Aggregate`: a rigid cluster of identical unit spheres (monomers), with the growth event that
-//! added each monomer. Storage order carries the growth history (DESIGN section 5): in PCA and
+//! added each monomer. Storage order carries the growth history: in PCA and
 //! hierarchical growth it is addition order, so a prefix is the aggregate at an earlier stage;
 //! in CCA every sub-cluster of level `j` is a contiguous block of `2^j` monomers.
 
-use crate::analysis::{inertia_tensor, Geometry};
+use crate::analysis::Geometry;
 use crate::math::{Point, Real, Rotation, Vector};
 use glam::DMat3;
 
@@ -146,17 +146,11 @@ impl Aggregate {
     /// Inertia tensor about the centre of mass in units of `m0 r0^2`, including each sphere's
     /// own moment `2/5 m0 r0^2`; zero when empty.
     pub fn inertia_tensor(&self) -> DMat3 {
-        inertia_tensor(&self.positions).unwrap_or(DMat3::ZERO)
+        crate::mass::inertia_tensor(&self.positions)
     }
 }
 
-/// Centre of mass of equal-mass points; the origin for an empty slice.
-pub fn center_of_mass(positions: &[Point]) -> Point {
-    if positions.is_empty() {
-        return Point::ZERO;
-    }
-    positions.iter().copied().sum::<Point>() / positions.len() as Real
-}
+pub use crate::mass::center_of_mass;
 
 /// Largest distance of a point from `center`; zero for an empty slice.
 pub fn max_center_distance(positions: &[Point], center: Point) -> Real {

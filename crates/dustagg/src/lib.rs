@@ -12,7 +12,16 @@ pub mod disk;
 pub mod grid;
 pub mod growth;
 pub mod io;
+pub mod mass;
 pub mod math;
 pub mod motion;
 pub mod query;
 pub mod rng;
+
+pub use aggregate::Aggregate;
+pub use analysis::{structure_report, ReportOptions, StructureReport};
+pub use growth::{
+    grow, grow_with, Advanced, Checkpoint, Grown, Growth, GrowthError, GrowthMode, GrowthParams,
+    GrowthStats, NoProgress, Progress, ProjectileKind, Stop, StopFlag, TrajectoryKind,
+};
+pub use io::{read_aggregate, write_npz, AggregateFile, FileError, Metadata, Overwrite};

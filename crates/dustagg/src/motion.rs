@@ -84,6 +84,60 @@ pub fn thermal_angular_velocity<R: Rng + ?Sized>(rng: &mut R, inertia: DMat3) ->
     cholesky(inverse) * standard_normal_vector(rng)
 }
 
+/// A body as thermal motion sees it: mass (monomers) and inertia tensor about its centre of
+/// mass (`m0 r0^2`, lab frame).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ThermalBody {
+    /// Mass in monomer masses.
+    pub mass: Real,
+    /// Inertia tensor about the centre of mass.
+    pub inertia: DMat3,
+}
+
+impl ThermalBody {
+    /// The body made of monomers at `members` (not empty).
+    pub fn of(members: &[Point]) -> Self {
+        Self {
+            mass: members.len() as Real,
+            inertia: crate::mass::inertia_tensor(members),
+        }
+    }
+}
+
+/// The thermal state of one encounter of two spinning bodies (`ch2-rot`): their relative
+/// velocity ([`thermal_relative_velocity`]) and each body's angular velocity
+/// ([`thermal_angular_velocity`]). Every spinning collision (CCA, sequential growth, each step
+/// of a spinning Brownian walk) draws it here, in this order: velocity, target spin,
+/// projectile spin. A single-monomer projectile gets a spin too (a sphere turning about its
+/// centre changes nothing), so the number of draws never depends on the body.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ThermalEncounter {
+    /// Velocity of the projectile's centre of mass relative to the target's.
+    pub velocity: Vector,
+    /// Angular velocity of the target.
+    pub target_spin: Vector,
+    /// Angular velocity of the projectile.
+    pub projectile_spin: Vector,
+}
+
+impl ThermalEncounter {
+    /// Draws the encounter of `projectile` with `target`.
+    pub fn draw<R: Rng + ?Sized>(
+        rng: &mut R,
+        target: &ThermalBody,
+        projectile: &ThermalBody,
+    ) -> Self {
+        let velocity = thermal_relative_velocity(rng, target.mass, projectile.mass);
+        let target_spin = thermal_angular_velocity(rng, target.inertia);
+        let projectile_spin = thermal_angular_velocity(rng, projectile.inertia);
+        Self {
+            velocity,
+            target_spin,
+            projectile_spin,
+        }
+    }
+}
+
 /// Lower-triangular `L` with `L L^T = a` for a symmetric positive-definite 3x3 matrix.
 fn cholesky(a: DMat3) -> DMat3 {
     let m = |i: usize, j: usize| a.col(j)[i];

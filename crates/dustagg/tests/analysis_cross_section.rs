@@ -1,6 +1,5 @@
 //! Orientation-averaged projected area (geometric cross-section) against exact values.
 
-#[path = "analysis_common.rs"]
 mod common;
 
 use std::f64::consts::PI;

@@ -1,6 +1,5 @@
 //! Fractal dimension from the growth history (eq. `Df`) on sequences with known answers.
 
-#[path = "analysis_common.rs"]
 mod common;
 
 use dustagg::analysis::{

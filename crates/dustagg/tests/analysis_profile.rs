@@ -1,6 +1,5 @@
 //! Filling factors and exact volume bookkeeping on synthetic aggregates with known answers.
 
-#[path = "analysis_common.rs"]
 mod common;
 
 use dustagg::analysis::profile::MONOMER_VOLUME;

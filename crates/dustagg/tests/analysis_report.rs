@@ -1,6 +1,5 @@
 //! The structure report: keys, `None` instead of NaN, and values on known aggregates.
 
-#[path = "analysis_common.rs"]
 mod common;
 
 use std::time::Instant;

@@ -1,6 +1,5 @@
 //! Toothing radius and the zeta fit (`ch2-tooth`, eq. `phi-fit`).
 
-#[path = "analysis_common.rs"]
 mod common;
 
 use dustagg::analysis::{

@@ -1,6 +1,5 @@
 //! Transition layer (`ch2-surf-effect`) on synthetic profiles with a known answer.
 
-#[path = "analysis_common.rs"]
 mod common;
 
 use dustagg::analysis::transition::volume_fraction_of_thickness;

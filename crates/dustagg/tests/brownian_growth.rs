@@ -3,14 +3,14 @@
 
 use dustagg::contact::check_contacts;
 use dustagg::growth::brownian::return_point;
-use dustagg::growth::sequential::{CheckpointSink, SequentialState, Stop};
 use dustagg::growth::{
-    grow, grow_hierarchical, GasDrag, GrowthError, GrowthMode, GrowthParams, NoProgress,
-    ProjectileKind, TrajectoryKind,
+    grow, GasDrag, GrowthError, GrowthMode, GrowthParams, ProjectileKind, Stop, TrajectoryKind,
 };
-use dustagg::io::FileError;
 use dustagg::math::Point;
 use dustagg::rng::{event_stream, StreamKind};
+
+mod common;
+use common::checkpoints::{finish_from, grow_with_snapshots};
 
 /// The runs checked here, small enough for debug builds: PCA, CCA and hierarchical growth with
 /// PCA and CCA projectiles, at a short and a long step, without and with spinning bodies.
@@ -57,7 +57,7 @@ fn on_threads(threads: usize, params: &GrowthParams) -> dustagg::aggregate::Aggr
         .num_threads(threads)
         .build()
         .expect("a thread pool")
-        .install(|| grow(params, &NoProgress).expect("valid parameters").0)
+        .install(|| grow(params).expect("valid parameters").aggregate)
 }
 
 #[test]
@@ -82,35 +82,27 @@ fn brownian_growth_differs_from_ballistic_and_ballistic_is_the_default() {
         trajectory: Some(TrajectoryKind::Ballistic),
         ..ballistic
     };
-    let a = grow(&ballistic, &NoProgress).unwrap().0;
-    assert_eq!(a, grow(&explicit, &NoProgress).unwrap().0);
-    let b = grow(&ballistic.with_brownian(2.0), &NoProgress).unwrap();
-    assert_ne!(a, b.0);
+    let a = grow(&ballistic).unwrap().aggregate;
+    assert_eq!(a, grow(&explicit).unwrap().aggregate);
+    let b = grow(&ballistic.with_brownian(2.0)).unwrap();
+    assert_ne!(a, b.aggregate);
     // Brownian statistics count straight steps: many per collision at L = 2.
-    assert!(b.1.trajectories > 20 * b.1.collisions, "{:?}", b.1);
-}
-
-/// Keeps every checkpoint in memory.
-struct Keep(Vec<SequentialState>);
-
-impl CheckpointSink for Keep {
-    fn save(&mut self, state: &SequentialState) -> Result<(), FileError> {
-        self.0.push(state.clone());
-        Ok(())
-    }
+    assert!(b.stats.trajectories > 20 * b.stats.collisions, "{:?}", b.stats);
 }
 
 #[test]
 fn resumed_brownian_runs_equal_uninterrupted_ones() {
     let p = GrowthParams::hierarchical(ProjectileKind::Pca, 4, Stop::Projectiles(120), 5)
         .with_brownian(3.0);
-    let mut keep = Keep(Vec::new());
-    let whole = grow_hierarchical(&p, None, &NoProgress, Some((&mut keep, 40))).unwrap();
-    assert!(keep.0.len() >= 2, "{} checkpoints", keep.0.len());
-    assert_eq!(whole.0, grow(&p, &NoProgress).unwrap().0);
-    for state in keep.0 {
-        let resumed = grow_hierarchical(&p, Some(state), &NoProgress, None).unwrap();
-        assert_eq!(resumed, whole);
+    let (whole, snapshots) = grow_with_snapshots(&p, 40);
+    assert!(snapshots.len() >= 2, "{} checkpoints", snapshots.len());
+    assert_eq!(whole.aggregate, grow(&p).unwrap().aggregate);
+    for checkpoint in snapshots {
+        let resumed = finish_from(checkpoint);
+        assert_eq!(
+            (resumed.aggregate, resumed.stats),
+            (whole.aggregate.clone(), whole.stats)
+        );
     }
 }
 
@@ -195,7 +187,7 @@ fn bad_brownian_parameters_are_refused_before_any_work() {
     );
     for (params, error) in cases {
         assert_eq!(params.validate(), Err(error.clone()), "{params:?}");
-        assert_eq!(grow(&params, &NoProgress).err(), Some(error));
+        assert_eq!(grow(&params).err(), Some(error));
     }
     for bad in [f64::NAN, f64::INFINITY] {
         assert!(matches!(

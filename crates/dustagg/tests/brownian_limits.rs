@@ -20,13 +20,13 @@ mod common;
 use common::mean_and_error;
 
 use dustagg::analysis::{fractal_dimension_blocks, fractal_dimension_stages, growth_stages};
-use dustagg::growth::{grow, GrowthMode, GrowthParams, NoProgress};
+use dustagg::growth::{grow, GrowthMode, GrowthParams};
 use rayon::prelude::*;
 
 fn grown(mode: GrowthMode, n: u64, seed: u64, l: Option<f64>) -> dustagg::aggregate::Aggregate {
     let params = GrowthParams::new(mode, n, seed);
     let params = l.map_or(params, |l| params.with_brownian(l));
-    grow(&params, &NoProgress).expect("valid parameters").0
+    grow(&params).expect("valid parameters").aggregate
 }
 
 /// `(D_f, phi_c)` of a PCA-mode aggregate: `D_f` over the outer half of the mass (`ch2-pca`).
@@ -157,7 +157,7 @@ fn small_mean_free_path_with_rotation_gives_df_about_one_and_a_half() {
                 let mut params =
                     GrowthParams::new(GrowthMode::Cca, 1024, 100 + s).with_brownian(1.0);
                 params.rotation = rotation.then_some(true);
-                let a = grow(&params, &NoProgress).expect("valid parameters").0;
+                let a = grow(&params).expect("valid parameters").aggregate;
                 fractal_dimension_blocks(a.positions(), 16).unwrap().df
             })
             .collect()

@@ -1,15 +1,15 @@
 //! Invariants of exact hit-and-stick growth (DESIGN section 2) and determinism (section 6).
 
 use dustagg::contact::check_contacts;
-use dustagg::growth::{grow, GrowthMode, GrowthParams, NoProgress};
+use dustagg::growth::{grow, GrowthMode, GrowthParams};
 
 /// Contact tolerance of DESIGN section 2.
 const TOLERANCE: f64 = 1e-9;
 
 fn grown(mode: GrowthMode, n: u64, seed: u64) -> dustagg::aggregate::Aggregate {
-    grow(&GrowthParams::new(mode, n, seed), &NoProgress)
+    grow(&GrowthParams::new(mode, n, seed))
         .expect("valid parameters")
-        .0
+        .aggregate
 }
 
 #[test]
@@ -62,7 +62,10 @@ fn growth_is_bit_identical_on_one_and_two_threads() {
                 .num_threads(threads)
                 .build()
                 .unwrap();
-            pool.install(|| grow(&params, &NoProgress).unwrap())
+            pool.install(|| {
+                let grown = grow(&params).unwrap();
+                (grown.aggregate, grown.stats)
+            })
         };
         let (one, stats_one) = run(1);
         let (two, stats_two) = run(2);
@@ -106,7 +109,7 @@ fn tiny_aggregates() {
 #[test]
 fn bad_parameters_are_refused() {
     use dustagg::growth::GrowthError;
-    let refuse = |mode, n| grow(&GrowthParams::new(mode, n, 0), &NoProgress).unwrap_err();
+    let refuse = |mode, n| grow(&GrowthParams::new(mode, n, 0)).unwrap_err();
     assert_eq!(refuse(GrowthMode::Pca, 0), GrowthError::NoMonomers);
     assert_eq!(
         refuse(GrowthMode::Cca, 1000),

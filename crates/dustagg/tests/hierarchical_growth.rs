@@ -1,11 +1,10 @@
 //! Hierarchical growth: invariants, storage order, stopping rules, determinism and resume.
 
 use dustagg::contact::check_contacts;
-use dustagg::growth::sequential::{CheckpointSink, SequentialState, Stop};
-use dustagg::growth::{
-    grow, grow_hierarchical, GrowthMode, GrowthParams, NoProgress, ProjectileKind,
-};
-use dustagg::io::FileError;
+use dustagg::growth::{grow, GrowthMode, GrowthParams, Grown, ProjectileKind, Stop};
+
+mod common;
+use common::checkpoints::{finish_from, grow_with_snapshots};
 
 const TOLERANCE: f64 = 1e-9;
 
@@ -20,7 +19,11 @@ fn hierarchical_aggregates_are_exact_and_every_stage_is_one_body() {
         (ProjectileKind::Cca, 32, 80),
     ] {
         let p = params(kind, size, Stop::Projectiles(count), 3);
-        let (a, stats) = grow(&p, &NoProgress).unwrap();
+        let Grown {
+            aggregate: a,
+            stats,
+            ..
+        } = grow(&p).unwrap();
         assert_eq!(a.len() as u64, size * count);
         assert_eq!(stats.collisions, count - 1);
         let check = check_contacts(a.positions(), TOLERANCE).unwrap();
@@ -43,17 +46,11 @@ fn hierarchical_aggregates_are_exact_and_every_stage_is_one_body() {
 
 #[test]
 fn stopping_at_a_size_takes_the_first_projectile_that_reaches_it() {
-    let (a, _) = grow(
-        &params(ProjectileKind::Pca, 16, Stop::Monomers(1000), 1),
-        &NoProgress,
-    )
-    .unwrap();
+    let Grown { aggregate: a, .. } =
+        grow(&params(ProjectileKind::Pca, 16, Stop::Monomers(1000), 1)).unwrap();
     assert_eq!(a.len(), 1008);
-    let (a, _) = grow(
-        &params(ProjectileKind::Pca, 16, Stop::Monomers(1024), 1),
-        &NoProgress,
-    )
-    .unwrap();
+    let Grown { aggregate: a, .. } =
+        grow(&params(ProjectileKind::Pca, 16, Stop::Monomers(1024), 1)).unwrap();
     assert_eq!(a.len(), 1024);
 }
 
@@ -61,14 +58,14 @@ fn stopping_at_a_size_takes_the_first_projectile_that_reaches_it() {
 fn pool_of_projectiles_grows_a_valid_aggregate() {
     let mut p = params(ProjectileKind::Cca, 8, Stop::Projectiles(200), 2);
     p.pool = Some(5);
-    let (a, _) = grow(&p, &NoProgress).unwrap();
+    let Grown { aggregate: a, .. } = grow(&p).unwrap();
     assert_eq!(a.len(), 1600);
     assert!(check_contacts(a.positions(), TOLERANCE)
         .unwrap()
         .is_valid(a.len(), TOLERANCE));
     p.pool = None;
     assert_ne!(
-        grow(&p, &NoProgress).unwrap().0,
+        grow(&p).unwrap().aggregate,
         a,
         "a pool of 5 differs from fresh projectiles"
     );
@@ -82,7 +79,10 @@ fn hierarchical_growth_is_bit_identical_on_one_and_two_threads() {
             .num_threads(threads)
             .build()
             .unwrap();
-        pool.install(|| grow(&p, &NoProgress).unwrap())
+        pool.install(|| {
+            let grown = grow(&p).unwrap();
+            (grown.aggregate, grown.stats)
+        })
     };
     assert_eq!(run(1), run(2));
 }
@@ -121,33 +121,25 @@ fn invalid_hierarchical_parameters_are_refused() {
     );
 }
 
-/// Keeps every checkpoint in memory.
-struct Keep(Vec<SequentialState>);
-
-impl CheckpointSink for Keep {
-    fn save(&mut self, state: &SequentialState) -> Result<(), FileError> {
-        self.0.push(state.clone());
-        Ok(())
-    }
-}
-
 #[test]
 fn resuming_from_any_checkpoint_gives_the_uninterrupted_result() {
     for p in [
         params(ProjectileKind::Pca, 4, Stop::Projectiles(3000), 4),
         GrowthParams::new(GrowthMode::Pca, 20_000, 4),
     ] {
-        let mut keep = Keep(Vec::new());
-        let whole = grow_hierarchical(&p, None, &NoProgress, Some((&mut keep, 500))).unwrap();
-        assert!(keep.0.len() >= 3, "{} checkpoints", keep.0.len());
+        let (whole, snapshots) = grow_with_snapshots(&p, 500);
+        assert!(snapshots.len() >= 3, "{} checkpoints", snapshots.len());
         assert_eq!(
-            whole.0,
-            grow(&p, &NoProgress).unwrap().0,
+            whole.aggregate,
+            grow(&p).unwrap().aggregate,
             "checkpointing changes nothing"
         );
-        for state in keep.0 {
-            let at = state.next_event;
-            let resumed = grow_hierarchical(&p, Some(state), &NoProgress, None).unwrap();
+        for checkpoint in snapshots {
+            let at = checkpoint.next_event();
+            let resumed = finish_from(checkpoint);
+            assert_eq!(resumed.resumed_from_event, Some(at));
+            let resumed = (resumed.aggregate, resumed.stats);
+            let whole = (whole.aggregate.clone(), whole.stats);
             assert_eq!(resumed, whole, "resumed at event {at}");
         }
     }

@@ -8,12 +8,12 @@ mod common;
 use common::mean_and_error;
 
 use dustagg::analysis::{fractal_dimension_blocks, fractal_dimension_stages, growth_stages};
-use dustagg::growth::{grow, GrowthMode, GrowthParams, NoProgress};
+use dustagg::growth::{grow, GrowthMode, GrowthParams};
 
 fn grown(mode: GrowthMode, n: u64, seed: u64) -> dustagg::aggregate::Aggregate {
-    grow(&GrowthParams::new(mode, n, seed), &NoProgress)
+    grow(&GrowthParams::new(mode, n, seed))
         .expect("valid parameters")
-        .0
+        .aggregate
 }
 
 fn phi_c(mode: GrowthMode, n: u64, seed: u64) -> f64 {

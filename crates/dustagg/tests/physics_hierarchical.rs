@@ -6,12 +6,12 @@ mod common;
 use common::mean_and_error;
 
 use dustagg::analysis::{core_filling_factor, fractal_dimension_stages, growth_stages, Geometry};
-use dustagg::growth::sequential::Stop;
-use dustagg::growth::{grow, GrowthMode, GrowthParams, NoProgress, ProjectileKind};
+use dustagg::growth::Stop;
+use dustagg::growth::{grow, GrowthMode, GrowthParams, ProjectileKind};
 
 fn core_phi(kind: ProjectileKind, size: u64, projectiles: u64, seed: u64) -> f64 {
     let p = GrowthParams::hierarchical(kind, size, Stop::Projectiles(projectiles), seed);
-    let a = grow(&p, &NoProgress).unwrap().0;
+    let a = grow(&p).unwrap().aggregate;
     core_filling_factor(a.positions(), &Geometry::of(a.positions()).unwrap()).unwrap()
 }
 
@@ -22,9 +22,9 @@ fn core_phi(kind: ProjectileKind, size: u64, projectiles: u64, seed: u64) -> f64
 )]
 fn pca_equals_hierarchical_growth_with_monomer_projectiles_in_statistics() {
     let phi_c = |p: GrowthParams| {
-        grow(&p, &NoProgress)
+        grow(&p)
             .unwrap()
-            .0
+            .aggregate
             .filling_factor_characteristic()
             .unwrap()
     };
@@ -57,7 +57,7 @@ fn hierarchical_aggregates_of_pca_projectiles_are_not_fractal() {
         .map(|seed| {
             let p =
                 GrowthParams::hierarchical(ProjectileKind::Pca, 4, Stop::Projectiles(20_000), seed);
-            let a = grow(&p, &NoProgress).unwrap().0;
+            let a = grow(&p).unwrap().aggregate;
             fractal_dimension_stages(&growth_stages(a.positions(), a.events(), Some(16)).unwrap())
                 .unwrap()
                 .df

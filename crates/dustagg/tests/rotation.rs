@@ -6,10 +6,7 @@ mod common;
 use common::mean_and_error;
 
 use dustagg::contact::check_contacts;
-use dustagg::growth::projectile::FreshProjectiles;
-use dustagg::growth::sequential::{grow_sequential, SequentialRun, Stop};
-use dustagg::growth::{grow, GrowthMode, GrowthParams, NoProgress, ProjectileKind};
-use dustagg::rng::StreamKind;
+use dustagg::growth::{grow, GrowthMode, GrowthParams, Grown, ProjectileKind, Stop};
 
 const TOLERANCE: f64 = 1e-9;
 
@@ -37,7 +34,11 @@ fn spinning_cca_and_hierarchical_aggregates_are_exact() {
         },
     ];
     for p in runs {
-        let (a, stats) = grow(&p, &NoProgress).unwrap();
+        let Grown {
+            aggregate: a,
+            stats,
+            ..
+        } = grow(&p).unwrap();
         assert_eq!(a.len() as u64, p.final_size());
         let check = check_contacts(a.positions(), TOLERANCE).unwrap();
         assert!(check.is_valid(a.len(), TOLERANCE), "{p:?}: {check:?}");
@@ -70,7 +71,10 @@ fn spinning_growth_is_bit_identical_on_one_and_two_threads() {
                 .num_threads(threads)
                 .build()
                 .unwrap();
-            pool.install(|| grow(&p, &NoProgress).unwrap())
+            pool.install(|| {
+                let grown = grow(&p).unwrap();
+                (grown.aggregate, grown.stats)
+            })
         };
         assert_eq!(run(1), run(2), "{p:?}");
     }
@@ -80,13 +84,13 @@ fn spinning_growth_is_bit_identical_on_one_and_two_threads() {
 fn rotation_changes_the_aggregate() {
     let plain = GrowthParams::new(GrowthMode::Cca, 512, 7);
     assert_ne!(
-        grow(&plain, &NoProgress).unwrap().0,
-        grow(&spinning(plain), &NoProgress).unwrap().0
+        grow(&plain).unwrap().aggregate,
+        grow(&spinning(plain)).unwrap().aggregate
     );
 }
 
-/// `target_spin = false` spins the projectile only: a valid, different aggregate, equal to the
-/// library's sequential run with the flag off; refused where it does not apply.
+/// `target_spin = false` spins the projectile only: a valid, different aggregate; refused where
+/// it does not apply.
 #[test]
 fn the_target_can_stop_spinning() {
     use dustagg::growth::GrowthError;
@@ -97,25 +101,14 @@ fn the_target_can_stop_spinning() {
         3,
     ));
     still.target_spin = Some(false);
-    let (a, _) = grow(&still, &NoProgress).unwrap();
+    let Grown { aggregate: a, .. } = grow(&still).unwrap();
     let check = check_contacts(a.positions(), TOLERANCE).unwrap();
     assert!(check.is_valid(a.len(), TOLERANCE));
     let both = GrowthParams {
         target_spin: None,
         ..still
     };
-    assert_ne!(a, grow(&both, &NoProgress).unwrap().0);
-    let source = FreshProjectiles::new(ProjectileKind::Pca, 4, 3);
-    let run = SequentialRun {
-        source: &source,
-        seed: 3,
-        kind: StreamKind::HierarchicalCollision,
-        stop: Stop::Projectiles(100),
-        rotation: true,
-        target_spin: false,
-        brownian: None,
-    };
-    assert_eq!(a, grow_sequential(&run, None, &NoProgress, None).unwrap().0);
+    assert_ne!(a, grow(&both).unwrap().aggregate);
     for bad in [
         GrowthParams {
             rotation: None,
@@ -144,17 +137,11 @@ fn target_rotation_matters_less_as_the_target_grows() {
     // small and a large target.
     let seeds = 40;
     let added_phi = |seed: u64, target_spin: bool, from: usize, to: usize| -> f64 {
-        let source = FreshProjectiles::new(ProjectileKind::Pca, 4, seed);
-        let run = SequentialRun {
-            source: &source,
-            seed,
-            kind: StreamKind::HierarchicalCollision,
-            stop: Stop::Projectiles(to as u64 / 4),
-            rotation: true,
-            target_spin,
-            brownian: None,
-        };
-        let a = grow_sequential(&run, None, &NoProgress, None).unwrap().0;
+        let mut params =
+            GrowthParams::hierarchical(ProjectileKind::Pca, 4, Stop::Projectiles(to as u64 / 4), seed);
+        params.rotation = Some(true);
+        params.target_spin = (!target_spin).then_some(false);
+        let a = grow(&params).unwrap().aggregate;
         let r = |k: usize| {
             dustagg::analysis::Geometry::of(&a.positions()[..k])
                 .unwrap()

@@ -31,8 +31,9 @@ impl Tenths {
 }
 
 impl Progress for Tenths {
-    fn start(&self, total: u64) {
+    fn start(&self, total: u64, done: u64) {
         self.total.store(total, Ordering::Relaxed);
+        self.done.store(done, Ordering::Relaxed);
     }
 
     fn advance(&self, amount: u64) {

@@ -11,11 +11,9 @@
 //!   1992, Kozasa et al. 1992: the radius of a homogeneous sphere with the same `r_g`). It is a
 //!   different quantity from `phi_out` and is always reported under its own name.
 
-use glam::DMat3;
-use rayon::prelude::*;
-
-use super::{AnalysisError, CHUNK};
+use super::AnalysisError;
 use crate::math::Point;
+use glam::DMat3;
 
 /// The basic geometry of an aggregate, computed once and reused by the other analyses.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,18 +33,7 @@ impl Geometry {
     /// bit-identical on any number of threads). Fails on an empty or non-finite input.
     pub fn of(positions: &[Point]) -> Result<Self, AnalysisError> {
         let centre = centre_of_mass(positions)?;
-        let partial: Vec<(f64, f64)> = positions
-            .par_chunks(CHUNK)
-            .map(|chunk| {
-                chunk.iter().fold((0.0, 0.0), |(sum, max), p| {
-                    let d2 = (*p - centre).length_squared();
-                    (sum + d2, f64::max(max, d2))
-                })
-            })
-            .collect();
-        let (sum, max) = partial
-            .iter()
-            .fold((0.0, 0.0), |(s, m), &(ps, pm)| (s + ps, f64::max(m, pm)));
+        let (sum, max) = crate::mass::squared_distances_from(positions, centre);
         Ok(Self {
             n: positions.len(),
             centre_of_mass: centre,
@@ -73,16 +60,13 @@ impl Geometry {
     }
 }
 
-/// Centre of mass of equal-mass monomers. Fails on an empty input or a non-finite coordinate.
+/// Centre of mass of equal-mass monomers ([`crate::mass::center_of_mass`]), checked: fails on
+/// an empty input or a non-finite coordinate.
 pub fn centre_of_mass(positions: &[Point]) -> Result<Point, AnalysisError> {
     if positions.is_empty() {
         return Err(AnalysisError::Empty);
     }
-    let partial: Vec<Point> = positions
-        .par_chunks(CHUNK)
-        .map(|chunk| chunk.iter().fold(Point::ZERO, |s, p| s + *p))
-        .collect();
-    let centre = partial.iter().fold(Point::ZERO, |s, p| s + *p) / positions.len() as f64;
+    let centre = crate::mass::center_of_mass(positions);
     if centre.is_finite() {
         Ok(centre)
     } else {
@@ -101,47 +85,17 @@ pub fn outer_radius(positions: &[Point]) -> Result<f64, AnalysisError> {
     Geometry::of(positions).map(|g| g.outer_radius)
 }
 
-/// Moment of inertia tensor about the centre of mass, in units of `m0 r0^2`, for monomers that
-/// are homogeneous solid spheres: `I = sum_i (|r_i|^2 1 - r_i r_i^T) + N (2/5) 1`, with
+/// Moment of inertia tensor about the centre of mass ([`crate::mass`]), in units of `m0 r0^2`,
+/// for monomers that are homogeneous solid spheres: `I = sum_i (|r_i|^2 1 - r_i r_i^T) + N (2/5) 1`, with
 /// `r_i = x_i - x_com` (the second term is the spheres' own moment, so one monomer gives
 /// `2/5 1`).
 pub fn inertia_tensor(positions: &[Point]) -> Result<DMat3, AnalysisError> {
     let centre = centre_of_mass(positions)?;
-    let partial: Vec<[f64; 6]> = positions
-        .par_chunks(CHUNK)
-        .map(|chunk| {
-            let mut s = [0.0; 6];
-            for p in chunk {
-                let r = *p - centre;
-                s[0] += r.x * r.x;
-                s[1] += r.y * r.y;
-                s[2] += r.z * r.z;
-                s[3] += r.x * r.y;
-                s[4] += r.x * r.z;
-                s[5] += r.y * r.z;
-            }
-            s
-        })
-        .collect();
-    let mut s = [0.0; 6];
-    for p in &partial {
-        for (a, b) in s.iter_mut().zip(p) {
-            *a += b;
-        }
-    }
-    let own = 0.4 * positions.len() as f64;
-    let (xx, yy, zz, xy, xz, yz) = (s[0], s[1], s[2], s[3], s[4], s[5]);
-    Ok(DMat3::from_cols_array(&[
-        yy + zz + own,
-        -xy,
-        -xz,
-        -xy,
-        xx + zz + own,
-        -yz,
-        -xz,
-        -yz,
-        xx + yy + own,
-    ]))
+    let central = crate::mass::second_moments_about(positions, centre);
+    Ok(crate::mass::inertia_from_central_moments(
+        positions.len(),
+        central,
+    ))
 }
 
 /// Eigenvalues of a symmetric 3x3 tensor (the principal moments of [`inertia_tensor`]),

@@ -107,7 +107,7 @@ pub enum AnalysisError {
 }
 
 /// Monomers per chunk in the parallel reductions (fixed, so that sums do not depend on threads).
-pub(crate) const CHUNK: usize = 1 << 15;
+pub(crate) use crate::mass::CHUNK;
 
 /// Checks that a parameter is finite and strictly positive.
 pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, AnalysisError> {

@@ -1,110 +1,220 @@
 //! Ballistic cluster-cluster aggregation (BCCA): `2^L` monomers collide pairwise, then the
 //! dimers pairwise, and so on for `L` levels; every collision joins two clusters of equal mass.
+//! With rotation both clusters of every collision spin (paper `ch2-rot`; Paszun & Dominik
+//! 2006); with Brownian steps the clusters meet by random walks ([`super::brownian`]; small
+//! steps give DLCA).
+//!
+//! Storage keeps the history: after level `j` every block of `2^j` consecutive monomers is one
+//! cluster, held in its own centre-of-mass frame, so every sub-cluster of the final aggregate
+//! is a contiguous block. Collision `i` of level `j` joins blocks `2i` and `2i + 1` of level
+//! `j - 1` and draws from stream `2^L - 2^(L-j+1) + i` (collisions numbered level by level:
+//! this number is the run's event). The collisions of one level are independent and run in
+//! parallel; the result does not depend on the thread count, nor on where a run is paused,
+//! snapshotted or resumed, since the positions and the next event are the whole state.
 
-use super::{GrowthStats, Progress};
+use super::progress::Progress;
+use super::steps::{drag_body, BrownianSteps};
+use super::trials::first_success;
+use super::{Advanced, GrowthError, GrowthStats};
 use crate::aggregate::{center_of_mass, max_center_distance, Aggregate};
-use crate::analysis::inertia_tensor;
 use crate::grid::SpatialGrid;
 use crate::math::{launch_offset, random_rotation, random_unit_vector, Point, CONTACT_DISTANCE};
-use crate::motion::{thermal_angular_velocity, thermal_relative_velocity, RigidMotion};
-use crate::query::{projected_cast, rotating_cast};
+use crate::motion::{RigidMotion, ThermalBody, ThermalEncounter};
+use crate::query::{projected_cast, rotating_cast, SPIN_CONTACT_TOLERANCE};
 use crate::rng::{derived_seed, event_stream, trajectory_stream, EventRng, StreamKind};
 use rayon::prelude::*;
 
-/// Grows a BCCA aggregate of `2^levels` monomers.
-///
-/// Storage keeps the history: after level `j` every block of `2^j` consecutive monomers is one
-/// cluster, held in its own centre-of-mass frame, so every sub-cluster of the final aggregate
-/// is a contiguous block. Collision `i` of level `j` joins blocks `2i` and `2i + 1` of level
-/// `j - 1` and draws from stream `2^L - 2^(L-j+1) + i` (collisions numbered level by level).
-/// The collisions of one level are independent and run in parallel; the result does not depend
-/// on the thread count. `event[i] = i`: the history is the block structure itself.
-pub fn grow_cca(levels: u32, seed: u64, progress: &dyn Progress) -> (Aggregate, GrowthStats) {
-    grow_cca_with(levels, seed, false, progress)
-}
+/// Monomers of work between two polls of [`Progress::stop_requested`].
+const MONOMERS_PER_POLL: usize = 1 << 17;
 
-/// Grows a BCCA aggregate of `2^levels` monomers, with both clusters of every collision
-/// spinning (paper `ch2-rot`; Paszun & Dominik 2006) when `rotation` is set: thermal relative
-/// velocity and spins ([`crate::motion`]), contact found by [`rotating_cast`] in the target's
-/// rotating frame, the merged cluster stored in the target's body frame.
-pub fn grow_cca_with(
+/// A CCA run in progress: every monomer, the next collision, and the statistics so far.
+pub(crate) struct CcaGrowth {
     levels: u32,
     seed: u64,
     rotation: bool,
-    progress: &dyn Progress,
-) -> (Aggregate, GrowthStats) {
-    grow_cca_inner(levels, seed, rotation, None, progress)
+    walk: Option<BrownianSteps>,
+    positions: Vec<Point>,
+    next_event: u64,
+    stats: GrowthStats,
 }
 
-/// Grows a CCA aggregate of `2^levels` monomers whose clusters meet by Brownian walks
-/// ([`super::brownian::collide`]; `walk = None`: ballistic), with the same streams and storage
-/// as [`grow_cca`]. `walk = Some` with small steps is DLCA.
-pub(crate) fn grow_cca_brownian(
-    levels: u32,
-    seed: u64,
-    rotation: bool,
-    walk: Option<super::BrownianSteps>,
-    progress: &dyn Progress,
-) -> (Aggregate, GrowthStats) {
-    grow_cca_inner(levels, seed, rotation, walk, progress)
+/// The level of collision `event` of a run of `n` monomers, and the level's first collision.
+fn level_of(n: usize, event: u64) -> (u32, u64) {
+    let mut level = 1;
+    loop {
+        let first = (n - (n >> (level - 1))) as u64;
+        let count = (n >> level) as u64;
+        if event < first + count {
+            return (level, first);
+        }
+        level += 1;
+    }
 }
 
-fn grow_cca_inner(
-    levels: u32,
-    seed: u64,
-    rotation: bool,
-    walk: Option<super::BrownianSteps>,
-    progress: &dyn Progress,
-) -> (Aggregate, GrowthStats) {
-    let n = 1usize << levels;
-    progress.start(n as u64 - 1);
-    let mut positions = vec![Point::ZERO; n];
-    let mut stats = GrowthStats::default();
-    for level in 1..=levels {
-        let block = 1usize << level;
-        let first_event = (n - (n >> (level - 1))) as u64;
-        // Spinning collisions try trajectories in parallel only when the level's collisions
-        // are too few to occupy every thread (the result is the same either way).
-        let threads = rayon::current_num_threads();
-        let width = if n / block >= threads { 1 } else { threads };
-        let level_stats: Vec<GrowthStats> = positions
-            .par_chunks_mut(block)
-            .enumerate()
-            .map(|(i, cluster)| {
-                let event = first_event + i as u64;
-                let event_seed = derived_seed(seed, StreamKind::CcaCollision, event);
-                let mut rng = event_stream(seed, StreamKind::CcaCollision, event);
-                let (a, b) = cluster.split_at_mut(block / 2);
-                let trajectories = match (&walk, rotation) {
-                    (Some(steps), spinning) => {
-                        let drag = super::brownian::drag_body;
-                        let walk = &steps.walk(|| (drag(a), drag(b)));
-                        if spinning {
-                            super::brownian::collide_spinning(a, b, walk, &mut rng)
-                        } else {
-                            super::brownian::collide(a, b, walk, &mut rng)
-                        }
-                    }
-                    (None, true) => collide_spinning(a, b, event_seed, width),
-                    (None, false) => collide(a, b, &mut rng),
-                };
-                let com = center_of_mass(cluster);
-                cluster.iter_mut().for_each(|p| *p -= com);
-                progress.advance(1);
-                GrowthStats {
-                    collisions: 1,
-                    trajectories,
-                }
-            })
-            .collect();
-        for s in level_stats {
-            stats.collisions += s.collisions;
-            stats.trajectories += s.trajectories;
+impl CcaGrowth {
+    /// A run of `2^levels` separate monomers, all at the origin of their own frames.
+    pub(crate) fn start(
+        levels: u32,
+        seed: u64,
+        rotation: bool,
+        walk: Option<BrownianSteps>,
+    ) -> Self {
+        Self {
+            levels,
+            seed,
+            rotation,
+            walk,
+            positions: vec![Point::ZERO; 1 << levels],
+            next_event: 0,
+            stats: GrowthStats::default(),
         }
     }
-    let events = (0..n as u64).collect();
-    let aggregate = Aggregate::from_parts(positions, events).expect("grown positions are finite");
-    (aggregate, stats)
+
+    /// The run continued from `positions` (every monomer, as [`Self::positions`] gave them)
+    /// before collision `next_event`.
+    pub(crate) fn restore(
+        levels: u32,
+        seed: u64,
+        rotation: bool,
+        walk: Option<BrownianSteps>,
+        positions: Vec<Point>,
+        next_event: u64,
+        stats: GrowthStats,
+    ) -> Result<Self, GrowthError> {
+        let n = 1usize << levels;
+        let run = Self {
+            levels,
+            seed,
+            rotation,
+            walk,
+            positions,
+            next_event,
+            stats,
+        };
+        if run.positions.len() != n {
+            return Err(GrowthError::BadCheckpoint {
+                reason: format!("{} monomers for a CCA run of {n}", run.positions.len()),
+            });
+        }
+        if next_event > run.total_events() {
+            return Err(GrowthError::BadCheckpoint {
+                reason: format!("event {next_event} beyond the run's {}", run.total_events()),
+            });
+        }
+        if let Some(index) = run.positions.iter().position(|p| !p.is_finite()) {
+            return Err(GrowthError::BadCheckpoint {
+                reason: format!("monomer {index} has a non-finite coordinate"),
+            });
+        }
+        Ok(run)
+    }
+
+    /// Collisions of the whole run, `2^L - 1`.
+    pub(crate) fn total_events(&self) -> u64 {
+        (1u64 << self.levels) - 1
+    }
+
+    pub(crate) fn next_event(&self) -> u64 {
+        self.next_event
+    }
+
+    pub(crate) fn stats(&self) -> GrowthStats {
+        self.stats
+    }
+
+    /// Every monomer: the blocks of finished collisions merged, the others as they were.
+    pub(crate) fn positions(&self) -> &[Point] {
+        &self.positions
+    }
+
+    /// Runs up to `events` more collisions, in event order.
+    pub(crate) fn advance(&mut self, events: u64, progress: &dyn Progress) -> Advanced {
+        let n = self.positions.len();
+        let total = self.total_events();
+        progress.start(total, self.next_event);
+        let limit = self.next_event.saturating_add(events).min(total);
+        let threads = rayon::current_num_threads();
+        while self.next_event < limit {
+            if progress.stop_requested() {
+                return Advanced::Stopped;
+            }
+            let (level, first_event) = level_of(n, self.next_event);
+            let block = 1usize << level;
+            let count = (n >> level) as u64;
+            let first = self.next_event - first_event;
+            let per_poll = (MONOMERS_PER_POLL / block).max(threads) as u64;
+            let chunk = (count - first).min(limit - self.next_event).min(per_poll);
+            // Spinning collisions try trajectories in parallel only when the level's
+            // collisions are too few to occupy every thread (the result is the same either way).
+            let width = if n / block >= threads { 1 } else { threads };
+            let (seed, rotation, walk) = (self.seed, self.rotation, &self.walk);
+            let range = first as usize * block..(first + chunk) as usize * block;
+            let level_stats: Vec<GrowthStats> = self.positions[range]
+                .par_chunks_mut(block)
+                .enumerate()
+                .map(|(i, cluster)| {
+                    let event = first_event + first + i as u64;
+                    let trajectories = collision(cluster, seed, event, rotation, walk, width);
+                    progress.advance(1);
+                    GrowthStats {
+                        collisions: 1,
+                        trajectories,
+                    }
+                })
+                .collect();
+            for s in level_stats {
+                self.stats.collisions += s.collisions;
+                self.stats.trajectories += s.trajectories;
+            }
+            self.next_event += chunk;
+        }
+        if self.next_event == total {
+            Advanced::Finished
+        } else {
+            Advanced::Paused
+        }
+    }
+
+    /// The aggregate of a finished run; `event[i] = i`, the history being the blocks.
+    pub(crate) fn finish(self) -> (Aggregate, GrowthStats) {
+        let n = self.positions.len() as u64;
+        let aggregate = Aggregate::from_parts(self.positions, (0..n).collect())
+            .expect("grown positions are finite");
+        (aggregate, self.stats)
+    }
+}
+
+/// Collision `event`: joins the two halves of `cluster` and moves the result to its centre of
+/// mass. Returns the number of trajectories (Brownian: straight steps).
+fn collision(
+    cluster: &mut [Point],
+    seed: u64,
+    event: u64,
+    rotation: bool,
+    walk: &Option<BrownianSteps>,
+    width: usize,
+) -> u64 {
+    let mut rng = event_stream(seed, StreamKind::CcaCollision, event);
+    let half = cluster.len() / 2;
+    let (a, b) = cluster.split_at_mut(half);
+    let trajectories = match (walk, rotation) {
+        (Some(steps), spinning) => {
+            let walk = &steps.walk(|| (drag_body(a), drag_body(b)));
+            if spinning {
+                super::brownian::collide_spinning(a, b, walk, &mut rng)
+            } else {
+                super::brownian::collide(a, b, walk, &mut rng)
+            }
+        }
+        (None, true) => {
+            let event_seed = derived_seed(seed, StreamKind::CcaCollision, event);
+            collide_spinning(a, b, event_seed, width)
+        }
+        (None, false) => collide(a, b, &mut rng),
+    };
+    let com = center_of_mass(cluster);
+    cluster.iter_mut().for_each(|p| *p -= com);
+    trajectories
 }
 
 /// Sticks cluster `b` onto cluster `a` (both in their centre-of-mass frames): `b` gets a uniform
@@ -141,36 +251,29 @@ fn collide(a: &[Point], b: &mut [Point], rng: &mut EventRng) -> u64 {
     }
 }
 
-/// Tolerance of the contact distance of spinning collisions (the pair sticks at `2 + this`).
-pub(crate) const SPIN_CONTACT_TOLERANCE: f64 = 1e-10;
-
 /// Sticks cluster `b` onto cluster `a` (both in their centre-of-mass frames) with thermal
 /// translation and spin of both; `b` is returned in `a`'s body frame at contact. Each
 /// trajectory has its own stream (from `event_seed`), and `width` are tried at once. Returns
 /// the number of trajectories up to the hit.
 fn collide_spinning(a: &[Point], b: &mut [Point], event_seed: u64, width: usize) -> u64 {
     let grid = SpatialGrid::from_points(a);
-    let inertia_a = inertia_tensor(a).expect("a cluster is not empty");
+    let target = ThermalBody::of(a);
     let radius_a = max_center_distance(a, Point::ZERO);
     let radius_b = max_center_distance(b, Point::ZERO);
-    let (mass_a, mass_b) = (a.len() as f64, b.len() as f64);
     let b_start: &[Point] = b;
     let attempt = |k: u64| {
         let mut rng = trajectory_stream(event_seed, k);
         let orientation = random_rotation(&mut rng);
         let body: Vec<Point> = b_start.iter().map(|q| orientation * *q).collect();
-        let inertia_b = inertia_tensor(&body).expect("a cluster is not empty");
-        let velocity = thermal_relative_velocity(&mut rng, mass_a, mass_b);
-        let target_spin = thermal_angular_velocity(&mut rng, inertia_a);
-        let projectile_spin = thermal_angular_velocity(&mut rng, inertia_b);
-        let direction = velocity.normalize();
+        let encounter = ThermalEncounter::draw(&mut rng, &target, &ThermalBody::of(&body));
+        let direction = encounter.velocity.normalize();
         let reach = radius_a + radius_b + CONTACT_DISTANCE;
         let start = launch_offset(&mut rng, direction, reach, reach + 1.0);
         let motion = RigidMotion {
             start,
-            velocity,
-            target_spin,
-            projectile_spin,
+            velocity: encounter.velocity,
+            target_spin: encounter.target_spin,
+            projectile_spin: encounter.projectile_spin,
         };
         rotating_cast(
             &grid,
@@ -182,7 +285,7 @@ fn collide_spinning(a: &[Point], b: &mut [Point], event_seed: u64, width: usize)
             SPIN_CONTACT_TOLERANCE,
         )
     };
-    let (k, hit) = super::first_success(width, attempt);
+    let (k, hit) = first_success(width, attempt);
     b.copy_from_slice(&hit.members);
     k + 1
 }

@@ -1,122 +1,49 @@
-//! Hit-and-stick growth (paper `ch2-methods`): particle-cluster (PCA) and cluster-cluster (CCA)
-//! aggregation with ballistic trajectories.
+//! Hit-and-stick growth (paper `ch2-methods`): particle-cluster (PCA), cluster-cluster (CCA)
+//! and hierarchical aggregation, with ballistic or Brownian trajectories, with or without
+//! rotation (`ch2-rot`).
 //!
 //! A collision draws a uniformly random direction and an impact parameter uniform over a disk
 //! that covers both bodies (radius `R_t + R_p + 2`, with `R` the largest centre distance from
 //! each body's reference centre); the first contact sticks. A trajectory that misses is
 //! discarded and a new one drawn from the same event stream, which changes cost, never the
-//! statistics. Trajectories may instead be Brownian walks of one mean free path per step
-//! ([`brownian`]).
+//! statistics. Trajectories may instead be Brownian walks ([`brownian`]).
+//!
+//! The modules are layered, each using only those above it in this list:
+//!
+//! | module | what |
+//! |---|---|
+//! | `params` | [`GrowthParams`], their validation, [`GrowthMode`], [`Stop`] |
+//! | `steps` | Brownian step lengths: fixed, or from the gas ([`GasDrag`]) |
+//! | `progress`, `trials` | [`Progress`] and stopping; parallel first-success search |
+//! | `body`, `target` | [`Projectile`] and [`ProjectileSource`]; the growing target |
+//! | [`brownian`] | Brownian walks onto a fixed or a spinning target |
+//! | `cca`, `sequential` | the two engines: CCA levels; one projectile per event |
+//! | `hierarchical` | projectiles built by the engines, fresh or pooled; the run's engine |
+//! | `run` | [`Growth`], [`Checkpoint`], [`Grown`], [`grow`] |
 
+mod body;
 pub mod brownian;
 mod cca;
 mod hierarchical;
-mod pca;
-pub mod projectile;
-pub mod sequential;
+mod params;
+mod progress;
+mod run;
+mod sequential;
+mod steps;
 mod target;
+mod trials;
 
-pub use brownian::{BrownianSteps, BrownianWalk, DragBody, GasDrag, TrajectoryKind};
-pub use cca::{grow_cca, grow_cca_with};
-pub use hierarchical::grow_hierarchical;
-pub use pca::grow_pca;
-pub use projectile::ProjectileKind;
+pub use body::{Monomers, Projectile, ProjectileSource};
+pub use hierarchical::{sample_projectiles, FreshProjectiles, ProjectilePool};
+pub use params::{
+    GrowthError, GrowthMode, GrowthParams, ProjectileKind, Stop, TrajectoryKind, MAX_MONOMERS,
+};
+pub use progress::{NoProgress, Progress, StopFlag};
+pub use run::{grow, grow_with, Advanced, Checkpoint, Grown, Growth};
+pub use steps::{drag_body, BrownianSteps, BrownianWalk, DragBody, GasDrag};
 pub use target::TargetBookkeeping;
 
-use crate::aggregate::Aggregate;
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-
-/// Largest aggregate the engine grows (the grid indexes monomers with 32-bit integers).
-pub const MAX_MONOMERS: u64 = (u32::MAX - 1) as u64;
-
-/// How an aggregate is grown.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum GrowthMode {
-    /// Ballistic particle-cluster aggregation: monomers added one at a time.
-    Pca,
-    /// Ballistic cluster-cluster aggregation: pairs of equal clusters, level by level.
-    Cca,
-    /// Hierarchical growth: a target grown from projectiles of `N_p` monomers.
-    Hierarchical,
-}
-
-impl GrowthMode {
-    /// The name used in run files and metadata.
-    pub fn name(self) -> &'static str {
-        match self {
-            GrowthMode::Pca => "pca",
-            GrowthMode::Cca => "cca",
-            GrowthMode::Hierarchical => "hierarchical",
-        }
-    }
-}
-
-/// Why a growth run cannot start.
-#[derive(Clone, Debug, thiserror::Error, PartialEq)]
-pub enum GrowthError {
-    /// An aggregate needs at least one monomer.
-    #[error("n = 0: an aggregate needs at least one monomer; give n >= 1")]
-    NoMonomers,
-    /// No size given.
-    #[error("no size: give n (monomers){}", if *.hierarchical { " or projectiles (count)" } else { "" })]
-    NoSize { hierarchical: bool },
-    /// Both ways of stopping given.
-    #[error(
-        "both n and projectiles are given: hierarchical growth stops at one of them; give only one"
-    )]
-    TwoSizes,
-    /// CCA doubles the mass at every level.
-    #[error(
-        "{field} = {n} is not a power of two: CCA builds 2^k monomers; use {below} or {above}"
-    )]
-    NotPowerOfTwo {
-        field: &'static str,
-        n: u64,
-        below: u64,
-        above: u64,
-    },
-    /// Beyond what the grid can index.
-    #[error("{n} monomers exceed the largest supported size {max}; give a smaller size")]
-    TooLarge { n: u64, max: u64 },
-    /// A parameter that must be at least one is zero.
-    #[error("{field} = 0: give {field} >= 1")]
-    Zero { field: &'static str },
-    /// Hierarchical growth needs to know how projectiles are built.
-    #[error("hierarchical growth needs the projectile kind: give projectile = \"pca\" or \"cca\" (--projectile)")]
-    NoProjectileKind,
-    /// A hierarchical-only parameter in another mode.
-    #[error(
-        "{field} applies to hierarchical growth only; use mode = \"hierarchical\" or leave it out"
-    )]
-    NotHierarchical { field: &'static str },
-    // --- Brownian trajectories (growth::brownian) ---
-    /// Brownian trajectories without a step length.
-    #[error("brownian trajectories need the mean free path: give mean_free_path = L in r0 (--mean-free-path L), or the gas (--gas-density and --temperature)")]
-    NoMeanFreePath,
-    /// Both a fixed step length and a gas to derive it from.
-    #[error("mean_free_path and the gas (gas_density_g_cm3, temperature_k) both set the step length; give one of them")]
-    TwoStepLengths,
-    /// `target_spin` where it does not apply.
-    #[error("target_spin applies to pca and hierarchical runs with rotation; give rotation = true (--rotation) with mode pca or hierarchical, or leave it out")]
-    TargetSpinWithoutRotation,
-    /// Gas parameters without Brownian trajectories.
-    #[error("the gas (gas_density_g_cm3, temperature_k) sets brownian step lengths only; give trajectory = \"brownian\" (--trajectory brownian) or leave the gas out")]
-    GasNotBrownian,
-    /// Gas parameters the drag law cannot use.
-    #[error("gas: {reason}")]
-    BadGas {
-        /// The drag model's complaint, naming the field.
-        reason: String,
-    },
-    /// A mean free path without Brownian trajectories.
-    #[error("mean_free_path applies to brownian trajectories only; give trajectory = \"brownian\" (--trajectory brownian) or leave it out")]
-    NotBrownian,
-    /// A step length that is not a positive finite number.
-    #[error("mean_free_path = {value}: give a finite length > 0 in r0")]
-    BadMeanFreePath { value: f64 },
-}
 
 /// What a growth run did besides producing the aggregate.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -125,281 +52,4 @@ pub struct GrowthStats {
     pub collisions: u64,
     /// Trajectories drawn, misses included (Brownian runs: straight steps of the walks).
     pub trajectories: u64,
-}
-
-/// Parameters of a growth run (they are stored, as given, in every output file).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct GrowthParams {
-    /// Growth mode.
-    pub mode: GrowthMode,
-    /// Monomers of the final aggregate (hierarchical: stop at the first projectile reaching it).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub n: Option<u64>,
-    /// Seed of every random stream of the run.
-    pub seed: u64,
-    /// Hierarchical: how projectiles are built.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub projectile: Option<ProjectileKind>,
-    /// Hierarchical: monomers per projectile `N_p` (default 1).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub projectile_size: Option<u64>,
-    /// Hierarchical: stop after this many projectiles, the initial one included.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub projectiles: Option<u64>,
-    /// Hierarchical: draw projectiles from a pool of this many pre-built ones.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub pool: Option<u64>,
-    /// Both bodies of every collision spin (thermal translation and rotation, `ch2-rot`).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub rotation: Option<bool>,
-    /// Hierarchical: projectiles are built with rotation.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub projectile_rotation: Option<bool>,
-    /// PCA and hierarchical runs with `rotation`: `Some(false)` spins the projectile only, the
-    /// paper's picture once the target has stopped rotating (`ch2-methods`, eq.
-    /// `circ-vel-N`). Default: both bodies spin.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub target_spin: Option<bool>,
-    /// How bodies move: ballistic (default) or Brownian (`growth::brownian`). Applies to the
-    /// run's own collisions; hierarchical projectiles are built ballistically.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub trajectory: Option<TrajectoryKind>,
-    /// Brownian: the step length (mean free path), in `r0`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub mean_free_path: Option<f64>,
-    /// Brownian, instead of `mean_free_path`: steps of one stopping length of each
-    /// collision's bodies in this gas ([`GasDrag`]).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub gas: Option<GasDrag>,
-}
-
-impl GrowthParams {
-    /// A PCA or CCA run of `n` monomers.
-    pub fn new(mode: GrowthMode, n: u64, seed: u64) -> Self {
-        Self {
-            mode,
-            n: Some(n),
-            seed,
-            projectile: None,
-            projectile_size: None,
-            projectiles: None,
-            pool: None,
-            rotation: None,
-            projectile_rotation: None,
-            target_spin: None,
-            trajectory: None,
-            mean_free_path: None,
-            gas: None,
-        }
-    }
-
-    /// A hierarchical run with projectiles of `projectile_size` monomers built by `projectile`.
-    pub fn hierarchical(
-        projectile: ProjectileKind,
-        projectile_size: u64,
-        stop: sequential::Stop,
-        seed: u64,
-    ) -> Self {
-        let (n, projectiles) = match stop {
-            sequential::Stop::Monomers(n) => (Some(n), None),
-            sequential::Stop::Projectiles(k) => (None, Some(k)),
-        };
-        Self {
-            n,
-            projectile: Some(projectile),
-            projectile_size: Some(projectile_size),
-            projectiles,
-            ..Self::new(GrowthMode::Hierarchical, 0, seed)
-        }
-    }
-
-    /// Number of monomers the run ends with (hierarchical with `n`: rounded up to whole
-    /// projectiles).
-    pub fn final_size(&self) -> u64 {
-        let size = self.projectile_size.unwrap_or(1).max(1);
-        match (self.projectiles, self.n) {
-            (Some(k), _) => k.saturating_mul(size),
-            (None, Some(n)) => n.div_ceil(size).saturating_mul(size),
-            (None, None) => 0,
-        }
-    }
-
-    /// The same run with Brownian trajectories of step `mean_free_path` (in `r0`).
-    pub fn with_brownian(mut self, mean_free_path: f64) -> Self {
-        self.trajectory = Some(TrajectoryKind::Brownian);
-        self.mean_free_path = Some(mean_free_path);
-        self
-    }
-
-    /// The Brownian steps of the run, if its trajectories are Brownian (parameters valid).
-    pub fn brownian_walk(&self) -> Option<BrownianSteps> {
-        match (self.trajectory, self.mean_free_path, self.gas) {
-            (Some(TrajectoryKind::Brownian), Some(mean_free_path), _) => {
-                Some(BrownianSteps::Fixed(BrownianWalk { mean_free_path }))
-            }
-            (Some(TrajectoryKind::Brownian), None, Some(gas)) => Some(BrownianSteps::Gas(gas)),
-            _ => None,
-        }
-    }
-
-    /// Checks the Brownian fields: a finite positive step exactly when trajectories are
-    /// Brownian.
-    fn validate_trajectory(&self) -> Result<(), GrowthError> {
-        let brownian = self.trajectory == Some(TrajectoryKind::Brownian);
-        if let Some(gas) = self.gas {
-            if !brownian {
-                return Err(GrowthError::GasNotBrownian);
-            }
-            if self.mean_free_path.is_some() {
-                return Err(GrowthError::TwoStepLengths);
-            }
-            return gas.validate().map_err(|e| GrowthError::BadGas {
-                reason: e.to_string(),
-            });
-        }
-        match (brownian, self.mean_free_path) {
-            (true, None) => Err(GrowthError::NoMeanFreePath),
-            (false, Some(_)) => Err(GrowthError::NotBrownian),
-            (true, Some(value)) if !(value.is_finite() && value > 0.0) => {
-                Err(GrowthError::BadMeanFreePath { value })
-            }
-            _ => Ok(()),
-        }
-    }
-
-    /// Checks the parameters before any work is done.
-    pub fn validate(&self) -> Result<(), GrowthError> {
-        self.validate_trajectory()?;
-        if self.target_spin.is_some()
-            && (self.rotation != Some(true) || self.mode == GrowthMode::Cca)
-        {
-            return Err(GrowthError::TargetSpinWithoutRotation);
-        }
-        let hierarchical = self.mode == GrowthMode::Hierarchical;
-        if !hierarchical {
-            for (field, given) in [
-                ("projectile", self.projectile.is_some()),
-                ("projectile_size", self.projectile_size.is_some()),
-                ("projectiles", self.projectiles.is_some()),
-                ("pool", self.pool.is_some()),
-                ("projectile_rotation", self.projectile_rotation.is_some()),
-            ] {
-                if given {
-                    return Err(GrowthError::NotHierarchical { field });
-                }
-            }
-        }
-        match (self.n, self.projectiles) {
-            (None, None) => return Err(GrowthError::NoSize { hierarchical }),
-            (Some(_), Some(_)) => return Err(GrowthError::TwoSizes),
-            (Some(0), _) => return Err(GrowthError::NoMonomers),
-            (_, Some(0)) => {
-                return Err(GrowthError::Zero {
-                    field: "projectiles",
-                })
-            }
-            _ => {}
-        }
-        if hierarchical {
-            let kind = self.projectile.ok_or(GrowthError::NoProjectileKind)?;
-            let size = self.projectile_size.unwrap_or(1);
-            if size == 0 {
-                return Err(GrowthError::Zero {
-                    field: "projectile_size",
-                });
-            }
-            if self.pool == Some(0) {
-                return Err(GrowthError::Zero { field: "pool" });
-            }
-            if kind == ProjectileKind::Cca && !size.is_power_of_two() {
-                let above = size.next_power_of_two();
-                return Err(GrowthError::NotPowerOfTwo {
-                    field: "projectile_size",
-                    n: size,
-                    below: above / 2,
-                    above,
-                });
-            }
-        }
-        let n = self.final_size();
-        if n > MAX_MONOMERS {
-            return Err(GrowthError::TooLarge {
-                n,
-                max: MAX_MONOMERS,
-            });
-        }
-        if let (GrowthMode::Cca, Some(n)) = (self.mode, self.n) {
-            if !n.is_power_of_two() {
-                let above = n.next_power_of_two();
-                return Err(GrowthError::NotPowerOfTwo {
-                    field: "n",
-                    n,
-                    below: above / 2,
-                    above,
-                });
-            }
-        }
-        Ok(())
-    }
-}
-
-/// Receives progress reports: the number of monomers placed so far out of the total. Must be
-/// cheap; it is called from worker threads.
-pub trait Progress: Sync {
-    /// Sets the total amount of work.
-    fn start(&self, _total: u64) {}
-    /// Reports that `amount` more units of work are done.
-    fn advance(&self, _amount: u64) {}
-}
-
-/// Tries `attempt(0)`, `attempt(1)`, ... until one succeeds, `width` at a time in parallel, and
-/// returns the lowest successful attempt's index and result: the same for every `width`, so
-/// trajectories that are each drawn from their own stream can be searched on all cores.
-pub(crate) fn first_success<T: Send>(
-    width: usize,
-    attempt: impl Fn(u64) -> Option<T> + Sync,
-) -> (u64, T) {
-    let width = width.max(1) as u64;
-    let mut first = 0;
-    loop {
-        let found = if width == 1 {
-            attempt(first).map(|t| (first, t))
-        } else {
-            (first..first + width)
-                .into_par_iter()
-                .filter_map(|k| attempt(k).map(|t| (k, t)))
-                .find_first(|_| true)
-        };
-        if let Some(found) = found {
-            return found;
-        }
-        first += width;
-    }
-}
-
-/// A progress sink that ignores every report.
-pub struct NoProgress;
-
-impl Progress for NoProgress {}
-
-/// Grows an aggregate as `params` say.
-pub fn grow(
-    params: &GrowthParams,
-    progress: &dyn Progress,
-) -> Result<(Aggregate, GrowthStats), GrowthError> {
-    params.validate()?;
-    let n = params.n.unwrap_or(0) as usize;
-    let spinning = params.rotation == Some(true);
-    let walk = params.brownian_walk();
-    Ok(match params.mode {
-        GrowthMode::Cca if walk.is_some() => {
-            cca::grow_cca_brownian(n.trailing_zeros(), params.seed, spinning, walk, progress)
-        }
-        GrowthMode::Cca => grow_cca_with(n.trailing_zeros(), params.seed, spinning, progress),
-        GrowthMode::Pca if !spinning && walk.is_none() => grow_pca(n, params.seed, progress),
-        GrowthMode::Pca | GrowthMode::Hierarchical => {
-            grow_hierarchical(params, None, progress, None)
-                .expect("no checkpoints, nothing to fail")
-        }
-    })
 }

@@ -11,39 +11,33 @@
 //! one-at-a-time process gives, on any number of threads and after any resume. On a large
 //! target the arrivals of a batch almost never interfere, so batches run on all cores.
 
-use super::projectile::{Projectile, ProjectileSource};
+use super::body::{Projectile, ProjectileSource};
+use super::progress::Progress;
+use super::steps::{drag_body, BrownianSteps, DragBody};
 use super::target::{GrowingTarget, TargetBookkeeping};
-use super::{GrowthStats, Progress};
+use super::trials::first_success;
+use super::{Advanced, GrowthError, GrowthStats, Stop};
 use crate::aggregate::Aggregate;
-use crate::analysis::inertia_tensor;
 use crate::grid::SpatialGrid;
 use crate::math::{
     launch_offset, random_rotation, random_unit_vector, Point, Real, Vector, CONTACT_DISTANCE,
 };
-use crate::motion::{thermal_angular_velocity, thermal_relative_velocity, RigidMotion};
-use crate::query::{aggregate_cast, rotating_cast, sphere_cast, time_of_approach};
+use crate::motion::{RigidMotion, ThermalBody, ThermalEncounter};
+use crate::query::{
+    aggregate_cast, rotating_cast, sphere_cast, time_of_approach, SPIN_CONTACT_TOLERANCE,
+};
 use crate::rng::{derived_seed, event_stream, trajectory_stream, StreamKind};
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Largest number of arrivals computed speculatively at once.
 const MAX_BATCH: usize = 128;
 
-/// When a sequential run stops.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Stop {
-    /// After this many projectiles, the initial one included (paper Table `agg-mass`).
-    Projectiles(u64),
-    /// At the first projectile that brings the target to at least this many monomers.
-    Monomers(u64),
-}
-
 /// A sequential run: where projectiles come from, the seed, the family of event streams, and
 /// when to stop.
-pub struct SequentialRun<'a> {
+pub(crate) struct SequentialRun {
     /// The projectiles.
-    pub source: &'a dyn ProjectileSource,
+    pub source: Box<dyn ProjectileSource>,
     /// Seed of every stream of the run.
     pub seed: u64,
     /// Stream family of the collision events.
@@ -58,17 +52,14 @@ pub struct SequentialRun<'a> {
     /// `circ-vel-N`). The target's spin is drawn either way, so the two share every other draw.
     pub target_spin: bool,
     /// Brownian trajectories (`growth::brownian`); such runs commit one arrival at a time.
-    pub brownian: Option<super::BrownianSteps>,
+    pub brownian: Option<BrownianSteps>,
 }
 
 /// A sequential run at an event boundary: enough to continue it bit for bit.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct SequentialState {
+pub(crate) struct SequentialState {
     /// Monomer centres in insertion order (the target's growth frame).
-    #[serde(skip)]
     pub positions: Vec<Point>,
     /// Event of each monomer.
-    #[serde(skip)]
     pub events: Vec<u64>,
     /// The next event to run.
     pub next_event: u64,
@@ -76,12 +67,6 @@ pub struct SequentialState {
     pub stats: GrowthStats,
     /// The target's launch sphere and centre-of-mass sums, bit for bit.
     pub bookkeeping: TargetBookkeeping,
-}
-
-/// Receives checkpoints of a long run.
-pub trait CheckpointSink: Send {
-    /// Saves `state`; an error stops the run.
-    fn save(&mut self, state: &SequentialState) -> Result<(), crate::io::FileError>;
 }
 
 /// One straight trajectory of an arriving projectile's centre.
@@ -140,7 +125,8 @@ impl Arrival {
     }
 }
 
-/// Event `j` with both bodies spinning: thermal relative velocity and spins, contact found in
+/// Event `j` with both bodies spinning: thermal relative velocity and spins
+/// ([`ThermalEncounter`]), contact found in
 /// the target's rotating frame; the projectile sticks in the target's body frame. Each
 /// trajectory has its own stream, so trajectories are tried on all cores at once. Returns the
 /// stuck monomers and the number of trajectories up to the hit.
@@ -152,40 +138,37 @@ fn arrive_spinning(
 ) -> (Vec<Point>, u64) {
     let event_seed = derived_seed(run.seed, run.kind, j);
     let (com, target_radius) = target.spin_sphere();
-    let target_inertia = target.inertia();
-    let target_mass = target.len() as Real;
+    let target_body = ThermalBody {
+        mass: target.len() as Real,
+        inertia: target.inertia(),
+    };
     let single = projectile.members.len() == 1;
     let attempt = |k: u64| {
         let mut rng = trajectory_stream(event_seed, k);
-        let (body, projectile_spin) = if single {
-            (projectile.members.clone(), Vector::ZERO)
+        let body = if single {
+            projectile.members.clone()
         } else {
             let orientation = random_rotation(&mut rng);
-            let body: Vec<Point> = projectile
+            projectile
                 .members
                 .iter()
                 .map(|q| orientation * *q)
-                .collect();
-            let inertia = inertia_tensor(&body).expect("a projectile is not empty");
-            (body, thermal_angular_velocity(&mut rng, inertia))
+                .collect()
         };
-        let velocity = thermal_relative_velocity(&mut rng, target_mass, body.len() as Real);
-        let target_spin = thermal_angular_velocity(&mut rng, target_inertia);
-        let target_spin = if run.target_spin {
-            target_spin
-        } else {
-            Vector::ZERO
-        };
-        let direction = velocity.normalize();
+        let encounter = ThermalEncounter::draw(&mut rng, &target_body, &ThermalBody::of(&body));
+        let direction = encounter.velocity.normalize();
         let reach = target_radius + projectile.radius + CONTACT_DISTANCE;
         let start = launch_offset(&mut rng, direction, reach, reach + 1.0);
         let motion = RigidMotion {
             start,
-            velocity,
-            target_spin,
-            projectile_spin,
+            velocity: encounter.velocity,
+            target_spin: if run.target_spin {
+                encounter.target_spin
+            } else {
+                Vector::ZERO
+            },
+            projectile_spin: encounter.projectile_spin,
         };
-        let tolerance = super::cca::SPIN_CONTACT_TOLERANCE;
         rotating_cast(
             target.grid(),
             com,
@@ -193,10 +176,10 @@ fn arrive_spinning(
             &body,
             projectile.radius,
             &motion,
-            tolerance,
+            SPIN_CONTACT_TOLERANCE,
         )
     };
-    let (k, hit) = super::first_success(rayon::current_num_threads(), attempt);
+    let (k, hit) = first_success(rayon::current_num_threads(), attempt);
     (hit.members, k + 1)
 }
 
@@ -266,22 +249,6 @@ fn arrive(grid: &SpatialGrid, center: Point, radius: Real, run: &SequentialRun, 
     }
 }
 
-/// Runs sequential growth from the start, or from `resume`, calling `checkpoints` about every
-/// `every` events. The result is centred on its centre of mass; `event[i]` is the event (the
-/// projectile index) that added monomer `i`, and storage order is addition order.
-pub fn grow_sequential(
-    run: &SequentialRun,
-    resume: Option<SequentialState>,
-    progress: &dyn Progress,
-    mut checkpoints: Option<(&mut dyn CheckpointSink, u64)>,
-) -> Result<(Aggregate, GrowthStats), crate::io::FileError> {
-    // The commit loop runs on a worker thread, so that each batch is shared out by work
-    // stealing instead of waking the pool from outside.
-    let mut result = None;
-    rayon::scope(|_| result = Some(grow_on_worker(run, resume, progress, &mut checkpoints)));
-    result.expect("the scope ran")
-}
-
 /// Event ids of the monomers: stored, or implicit for single-monomer runs, where event `i`
 /// adds monomer `i` (no memory traffic for the largest runs).
 struct EventLog {
@@ -339,30 +306,6 @@ impl Growing {
         self.next_event = event + 1;
     }
 
-    /// Saves a checkpoint when `every` events have passed since `last_checkpoint` (not at the
-    /// end, `finished`).
-    fn maybe_checkpoint(
-        &self,
-        checkpoints: &mut Option<(&mut dyn CheckpointSink, u64)>,
-        last_checkpoint: &mut u64,
-        finished: bool,
-    ) -> Result<(), crate::io::FileError> {
-        if let Some((sink, every)) = checkpoints.as_mut() {
-            if self.next_event - *last_checkpoint >= *every && !finished {
-                let state = SequentialState {
-                    positions: self.target.grid().positions_in_order(),
-                    events: self.events.to_vec(self.target.len()),
-                    next_event: self.next_event,
-                    stats: self.stats,
-                    bookkeeping: self.target.bookkeeping(),
-                };
-                sink.save(&state)?;
-                *last_checkpoint = self.next_event;
-            }
-        }
-        Ok(())
-    }
-
     /// Runs the next event alone: a Brownian walk or a collision of spinning bodies.
     fn step_alone(&mut self, run: &SequentialRun, progress: &dyn Progress) {
         let j = self.next_event;
@@ -372,11 +315,11 @@ impl Growing {
                 let mut rng = event_stream(run.seed, run.kind, j);
                 let projectile = run.source.projectile(j);
                 let walk = &steps.walk(|| {
-                    let target_body = super::DragBody {
+                    let target_body = DragBody {
                         monomers: target.len() as Real,
                         radius_of_gyration: target.radius_of_gyration(),
                     };
-                    (target_body, super::brownian::drag_body(&projectile.members))
+                    (target_body, drag_body(&projectile.members))
                 });
                 let walked = if run.rotation {
                     let (center, radius) = target.spin_sphere();
@@ -384,8 +327,10 @@ impl Growing {
                         grid: target.grid(),
                         center,
                         radius,
-                        inertia: target.inertia(),
-                        mass: target.len() as Real,
+                        body: ThermalBody {
+                            mass: target.len() as Real,
+                            inertia: target.inertia(),
+                        },
                         spins: run.target_spin,
                     };
                     super::brownian::arrive_spinning(&spinning, &projectile, walk, &mut rng)
@@ -471,86 +416,183 @@ impl Growing {
     }
 }
 
-fn grow_on_worker(
-    run: &SequentialRun,
-    resume: Option<SequentialState>,
-    progress: &dyn Progress,
-    checkpoints: &mut Option<(&mut dyn CheckpointSink, u64)>,
-) -> Result<(Aggregate, GrowthStats), crate::io::FileError> {
-    let size = run.source.size() as u64;
-    let total = match run.stop {
-        Stop::Projectiles(k) => k * size,
-        Stop::Monomers(n) => n.div_ceil(size) * size,
-    };
-    progress.start(total);
-    let mut growing = match resume {
-        Some(state) => {
-            let target = GrowingTarget::restore(&state.positions, state.bookkeeping, size == 1)
-                .map_err(|e| {
-                    crate::io::FileError::invalid(
-                        std::path::Path::new("checkpoint"),
-                        format!("{e}; delete the checkpoint and run without --resume"),
-                    )
-                })?;
-            let events = EventLog {
-                ids: (size > 1).then_some(state.events),
-            };
-            Growing {
-                target,
-                events,
-                stats: state.stats,
-                next_event: state.next_event,
-            }
+/// A sequential run in progress: the run's description and its state.
+pub(crate) struct SequentialGrowth {
+    run: SequentialRun,
+    growing: Growing,
+    /// Scratch space of the batches.
+    added: Vec<(Point, Real)>,
+}
+
+impl SequentialGrowth {
+    /// A run whose target is its first projectile (event 0).
+    pub(crate) fn start(run: SequentialRun) -> Self {
+        let size = run.source.size();
+        let mut target = GrowingTarget::new(size == 1);
+        for p in run.source.projectile(0).members {
+            target.add(p);
         }
-        None => {
-            let mut target = GrowingTarget::new(size == 1);
-            for p in run.source.projectile(0).members {
-                target.add(p);
-            }
-            let events = EventLog {
-                ids: (size > 1).then(|| vec![0; size as usize]),
-            };
-            Growing {
-                target,
-                events,
-                stats: GrowthStats::default(),
-                next_event: 1,
-            }
+        let events = EventLog {
+            ids: (size > 1).then(|| vec![0; size]),
+        };
+        let growing = Growing {
+            target,
+            events,
+            stats: GrowthStats::default(),
+            next_event: 1,
+        };
+        Self {
+            run,
+            growing,
+            added: Vec::with_capacity(MAX_BATCH),
         }
-    };
-    progress.advance(growing.target.len() as u64);
-    let mut last_checkpoint = growing.next_event;
-    let mut added = Vec::with_capacity(MAX_BATCH);
-    let done = |g: &Growing| match run.stop {
-        Stop::Projectiles(k) => g.next_event >= k,
-        Stop::Monomers(n) => g.target.len() as u64 >= n,
-    };
-    while !done(&growing) {
-        if run.rotation || run.brownian.is_some() {
-            growing.step_alone(run, progress);
-        } else {
-            let j = growing.next_event;
-            let remaining = match run.stop {
-                Stop::Projectiles(k) => k - j,
-                Stop::Monomers(n) => (n - growing.target.len() as u64).div_ceil(size),
-            };
-            let batch = ((j / 64) as usize)
-                .clamp(1, MAX_BATCH)
-                .min(remaining as usize) as u64;
-            growing.step_batch(run, progress, batch, &mut added);
-        }
-        growing.maybe_checkpoint(checkpoints, &mut last_checkpoint, done(&growing))?;
     }
-    let Growing {
-        target,
-        events,
-        stats,
-        ..
-    } = growing;
-    let com = target.sum() / target.len() as f64;
-    let mut positions = target.into_grid().positions_in_order();
-    positions.iter_mut().for_each(|p| *p -= com);
-    let events = events.into_vec(positions.len());
-    let aggregate = Aggregate::from_parts(positions, events).expect("grown positions are finite");
-    Ok((aggregate, stats))
+
+    /// The run continued from `state`, checked against the run: whole projectiles, one event
+    /// id per monomer, no event beyond the run's last, positions the grid can index.
+    pub(crate) fn restore(run: SequentialRun, state: SequentialState) -> Result<Self, GrowthError> {
+        let bad = |reason: String| GrowthError::BadCheckpoint { reason };
+        let size = run.source.size();
+        let expected = state.next_event.saturating_mul(size as u64);
+        if state.positions.len() as u64 != expected || state.next_event == 0 {
+            return Err(bad(format!(
+                "{} monomers before event {} of projectiles of {size}",
+                state.positions.len(),
+                state.next_event
+            )));
+        }
+        if size > 1 && state.events.len() != state.positions.len() {
+            return Err(bad(format!(
+                "{} event ids for {} monomers",
+                state.events.len(),
+                state.positions.len()
+            )));
+        }
+        if state.next_event > total_events(&run) {
+            return Err(bad(format!(
+                "event {} beyond the run's {}",
+                state.next_event,
+                total_events(&run)
+            )));
+        }
+        let target = GrowingTarget::restore(&state.positions, state.bookkeeping, size == 1)
+            .map_err(|e| bad(e.to_string()))?;
+        let growing = Growing {
+            target,
+            events: EventLog {
+                ids: (size > 1).then_some(state.events),
+            },
+            stats: state.stats,
+            next_event: state.next_event,
+        };
+        Ok(Self {
+            run,
+            growing,
+            added: Vec::with_capacity(MAX_BATCH),
+        })
+    }
+
+    /// Monomers of the finished run.
+    pub(crate) fn total_work(&self) -> u64 {
+        total_events(&self.run) * self.run.source.size() as u64
+    }
+
+    /// Monomers placed so far.
+    pub(crate) fn work_done(&self) -> u64 {
+        self.growing.target.len() as u64
+    }
+
+    /// Events (projectiles, the first included) of the whole run.
+    pub(crate) fn total_events(&self) -> u64 {
+        total_events(&self.run)
+    }
+
+    pub(crate) fn next_event(&self) -> u64 {
+        self.growing.next_event
+    }
+
+    pub(crate) fn stats(&self) -> GrowthStats {
+        self.growing.stats
+    }
+
+    /// The state at this event boundary, enough to continue bit for bit.
+    pub(crate) fn state(&self) -> SequentialState {
+        let target = &self.growing.target;
+        SequentialState {
+            positions: target.grid().positions_in_order(),
+            events: self.growing.events.to_vec(target.len()),
+            next_event: self.growing.next_event,
+            stats: self.growing.stats,
+            bookkeeping: target.bookkeeping(),
+        }
+    }
+
+    /// Runs up to `events` more events in order, polling `progress` between batches.
+    pub(crate) fn advance(&mut self, events: u64, progress: &dyn Progress) -> Advanced {
+        progress.start(self.total_work(), self.work_done());
+        // The commit loop runs on a worker thread, so that each batch is shared out by work
+        // stealing instead of waking the pool from outside.
+        let mut outcome = Advanced::Paused;
+        rayon::scope(|_| outcome = self.advance_on_worker(events, progress));
+        outcome
+    }
+
+    fn advance_on_worker(&mut self, events: u64, progress: &dyn Progress) -> Advanced {
+        let run = &self.run;
+        let growing = &mut self.growing;
+        let size = run.source.size() as u64;
+        let total = total_events(run);
+        let limit = growing.next_event.saturating_add(events).min(total);
+        while growing.next_event < limit {
+            if progress.stop_requested() {
+                return Advanced::Stopped;
+            }
+            if run.rotation || run.brownian.is_some() {
+                growing.step_alone(run, progress);
+            } else {
+                let j = growing.next_event;
+                let remaining = match run.stop {
+                    Stop::Projectiles(k) => k - j,
+                    Stop::Monomers(n) => (n - growing.target.len() as u64).div_ceil(size),
+                }
+                .min(limit - j);
+                let batch = ((j / 64) as usize)
+                    .clamp(1, MAX_BATCH)
+                    .min(remaining as usize) as u64;
+                growing.step_batch(run, progress, batch, &mut self.added);
+            }
+        }
+        if growing.next_event >= total {
+            Advanced::Finished
+        } else {
+            Advanced::Paused
+        }
+    }
+
+    /// The aggregate of the run, centred on its centre of mass; `event[i]` is the event (the
+    /// projectile index) that added monomer `i`, and storage order is addition order.
+    pub(crate) fn finish(self) -> (Aggregate, GrowthStats) {
+        let Growing {
+            target,
+            events,
+            stats,
+            ..
+        } = self.growing;
+        let com = target.sum() / target.len() as f64;
+        let mut positions = target.into_grid().positions_in_order();
+        positions.iter_mut().for_each(|p| *p -= com);
+        let events = events.into_vec(positions.len());
+        let aggregate =
+            Aggregate::from_parts(positions, events).expect("grown positions are finite");
+        (aggregate, stats)
+    }
+}
+
+/// Events (projectiles, the initial one included) of the whole run `run`.
+fn total_events(run: &SequentialRun) -> u64 {
+    let size = run.source.size() as u64;
+    match run.stop {
+        Stop::Projectiles(k) => k,
+        Stop::Monomers(n) => n.div_ceil(size),
+    }
 }

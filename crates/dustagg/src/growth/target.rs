@@ -67,7 +67,6 @@ impl GrowingTarget {
         }
     }
 
-    /// A target rebuilt from its monomers in insertion order and its saved bookkeeping.
     /// A target rebuilt from its monomers in insertion order and its saved bookkeeping;
     /// fails only if the positions overlap too heavily to index (a damaged checkpoint).
     pub(crate) fn restore(
@@ -117,18 +116,22 @@ impl GrowingTarget {
         self.sum() / self.grid.len().max(1) as Real
     }
 
-    /// Inertia tensor about the centre of mass in `m0 r0^2`, monomers as solid spheres.
+    /// Inertia tensor about the centre of mass in `m0 r0^2`, monomers as solid spheres
+    /// ([`crate::mass::inertia_from_central_moments`]), from the running second moments.
     pub(crate) fn inertia(&self) -> glam::DMat3 {
-        let n = self.grid.len() as Real;
-        let com = self.center_of_mass();
+        let n = self.grid.len();
+        let c = self.center_of_mass();
         let s = self.bookkeeping.second_moment_bits.map(f64::from_bits);
-        let m = glam::DMat3::from_cols(
-            Point::new(s[0], s[3], s[4]),
-            Point::new(s[3], s[1], s[5]),
-            Point::new(s[4], s[5], s[2]),
-        ) - glam::DMat3::from_cols(com * com.x, com * com.y, com * com.z) * n;
-        let trace = m.x_axis.x + m.y_axis.y + m.z_axis.z;
-        glam::DMat3::from_diagonal(Point::splat(trace + 0.4 * n)) - m
+        let m = n as Real;
+        let central = [
+            s[0] - m * c.x * c.x,
+            s[1] - m * c.y * c.y,
+            s[2] - m * c.z * c.z,
+            s[3] - m * c.x * c.y,
+            s[4] - m * c.x * c.z,
+            s[5] - m * c.y * c.z,
+        ];
+        crate::mass::inertia_from_central_moments(n, central)
     }
 
     /// The sphere about the centre of mass that holds every centre (the launch sphere grown by

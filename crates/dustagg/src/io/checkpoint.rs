@@ -1,28 +1,33 @@
-//! Checkpoints of long sequential runs: the target so far (positions and events in insertion
-//! order) and the run's state, bit for bit, in an `.npz` beside the output. Written atomically,
-//! so a killed run leaves either the previous checkpoint or the new one, never a torn file.
+//! Checkpoints of long runs ([`crate::growth::Checkpoint`]) as files or bytes: a zip archive
+//! like the aggregate `.npz`, with the monomers so far (`positions.npy`, `event.npy`) and the
+//! run's parameters and state, bit for bit (`state.json`). Files are written atomically, so a
+//! killed run leaves either the previous checkpoint or the new one, never a torn file.
 
 use super::atomic::{write_atomically, Overwrite};
 use super::FileError;
-use crate::growth::sequential::SequentialState;
-use crate::growth::GrowthParams;
+use crate::growth::{Checkpoint, GrowthParams, GrowthStats, TargetBookkeeping};
 use crate::math::Point;
 use ndarray::{Array1, Array2, ArrayView1, ArrayView2};
 use ndarray_npy::{ReadNpyExt, WriteNpyExt};
 use serde::{Deserialize, Serialize};
-use std::io::{Read, Write};
+use std::io::{Cursor, Read, Seek, Write};
 use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
 
 /// Name of the checkpoint format.
 pub const CHECKPOINT_FORMAT: &str = "dustagg-checkpoint";
+/// Version of the checkpoint format (2: every mode; 1 held sequential runs only).
+pub const CHECKPOINT_FORMAT_VERSION: u32 = 2;
 
 #[derive(Serialize, Deserialize)]
 struct CheckpointMeta {
     format: String,
     format_version: u32,
     params: GrowthParams,
-    state: SequentialState,
+    next_event: u64,
+    stats: GrowthStats,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    bookkeeping: Option<TargetBookkeeping>,
 }
 
 /// The checkpoint file of an output file: `OUTPUT.checkpoint`.
@@ -40,77 +45,115 @@ pub(crate) fn member_options(large: bool) -> SimpleFileOptions {
         .large_file(large)
 }
 
-/// Writes a checkpoint of run `params` at `state`, replacing the previous one.
-pub fn write_checkpoint(
-    path: &Path,
-    params: &GrowthParams,
-    state: &SequentialState,
-) -> Result<(), FileError> {
-    let n = state.positions.len();
-    let coordinates: &[f64] = bytemuck::cast_slice(&state.positions);
+fn write_to(writer: impl Write + Seek, checkpoint: &Checkpoint) -> std::io::Result<()> {
+    let n = checkpoint.positions.len();
+    let coordinates: &[f64] = bytemuck::cast_slice(&checkpoint.positions);
     let positions = ArrayView2::from_shape((n, 3), coordinates).expect("3 coordinates per monomer");
-    let events = ArrayView1::from(&state.events[..]);
+    let events = ArrayView1::from(&checkpoint.events[..]);
     let meta = CheckpointMeta {
         format: CHECKPOINT_FORMAT.into(),
-        format_version: 1,
-        params: *params,
-        state: state.clone(),
+        format_version: CHECKPOINT_FORMAT_VERSION,
+        params: checkpoint.params,
+        next_event: checkpoint.next_event,
+        stats: checkpoint.stats,
+        bookkeeping: checkpoint.bookkeeping,
     };
     let meta = serde_json::to_vec(&meta).expect("checkpoint state serialises");
-    write_atomically(path, Overwrite::Allow, |writer| {
-        let mut zip = zip::ZipWriter::new(writer);
-        let to_io = |e: zip::result::ZipError| std::io::Error::other(e.to_string());
-        let large = 24 * n as u64 > (1 << 31);
-        zip.start_file("positions.npy", member_options(large))
-            .map_err(to_io)?;
-        positions
-            .write_npy(&mut zip)
-            .map_err(std::io::Error::other)?;
-        zip.start_file("event.npy", member_options(large))
-            .map_err(to_io)?;
-        events.write_npy(&mut zip).map_err(std::io::Error::other)?;
-        zip.start_file("state.json", member_options(false))
-            .map_err(to_io)?;
-        zip.write_all(&meta)?;
-        zip.finish().map_err(to_io)?;
-        Ok(())
-    })
+    let mut zip = zip::ZipWriter::new(writer);
+    let to_io = |e: zip::result::ZipError| std::io::Error::other(e.to_string());
+    let large = 24 * n as u64 > (1 << 31);
+    zip.start_file("positions.npy", member_options(large))
+        .map_err(to_io)?;
+    positions
+        .write_npy(&mut zip)
+        .map_err(std::io::Error::other)?;
+    zip.start_file("event.npy", member_options(large))
+        .map_err(to_io)?;
+    events.write_npy(&mut zip).map_err(std::io::Error::other)?;
+    zip.start_file("state.json", member_options(false))
+        .map_err(to_io)?;
+    zip.write_all(&meta)?;
+    zip.finish().map_err(to_io)?;
+    Ok(())
 }
 
-/// Reads a checkpoint: the parameters of its run and the state to continue from.
-pub fn read_checkpoint(path: &Path) -> Result<(GrowthParams, SequentialState), FileError> {
-    let file = std::fs::File::open(path).map_err(|e| FileError::io(path, e))?;
-    let damaged = |what: &dyn std::fmt::Display| {
-        FileError::invalid(
-            path,
-            format!("damaged checkpoint ({what}); delete it and run without --resume"),
-        )
-    };
-    let mut archive = zip::ZipArchive::new(file).map_err(|e| damaged(&e))?;
+/// Why the bytes are not a checkpoint.
+fn read_from(reader: impl Read + Seek) -> Result<Checkpoint, String> {
+    let text = |e: &dyn std::fmt::Display| e.to_string();
+    let mut archive = zip::ZipArchive::new(reader).map_err(|e| text(&e))?;
     let positions =
-        Array2::<f64>::read_npy(archive.by_name("positions.npy").map_err(|e| damaged(&e))?)
-            .map_err(|e| damaged(&e))?;
-    let events = Array1::<u64>::read_npy(archive.by_name("event.npy").map_err(|e| damaged(&e))?)
-        .map_err(|e| damaged(&e))?;
-    let mut text = String::new();
+        Array2::<f64>::read_npy(archive.by_name("positions.npy").map_err(|e| text(&e))?)
+            .map_err(|e| text(&e))?;
+    let events = Array1::<u64>::read_npy(archive.by_name("event.npy").map_err(|e| text(&e))?)
+        .map_err(|e| text(&e))?;
+    let mut json = String::new();
     archive
         .by_name("state.json")
-        .map_err(|e| damaged(&e))?
-        .read_to_string(&mut text)
-        .map_err(|e| damaged(&e))?;
-    let meta: CheckpointMeta = serde_json::from_str(&text).map_err(|e| damaged(&e))?;
-    if meta.format != CHECKPOINT_FORMAT
-        || positions.ncols() != 3
-        || positions.nrows() != events.len()
-    {
-        return Err(damaged(&"inconsistent members"));
+        .map_err(|e| text(&e))?
+        .read_to_string(&mut json)
+        .map_err(|e| text(&e))?;
+    let meta: CheckpointMeta = serde_json::from_str(&json).map_err(|e| text(&e))?;
+    if meta.format != CHECKPOINT_FORMAT {
+        return Err(format!(
+            "format is {:?}, not {CHECKPOINT_FORMAT:?}",
+            meta.format
+        ));
     }
-    let mut state = meta.state;
-    state.positions = positions
+    if meta.format_version != CHECKPOINT_FORMAT_VERSION {
+        return Err(format!(
+            "format version {} is not {CHECKPOINT_FORMAT_VERSION}",
+            meta.format_version
+        ));
+    }
+    if positions.ncols() != 3 {
+        return Err(format!(
+            "positions have shape {:?}, not (N, 3)",
+            positions.shape()
+        ));
+    }
+    let positions = positions
         .rows()
         .into_iter()
         .map(|r| Point::new(r[0], r[1], r[2]))
         .collect();
-    state.events = events.to_vec();
-    Ok((meta.params, state))
+    Ok(Checkpoint {
+        params: meta.params,
+        positions,
+        events: events.to_vec(),
+        next_event: meta.next_event,
+        stats: meta.stats,
+        bookkeeping: meta.bookkeeping,
+    })
+}
+
+/// Writes `checkpoint` to `path` atomically, replacing the previous one.
+pub fn write_checkpoint(path: &Path, checkpoint: &Checkpoint) -> Result<(), FileError> {
+    write_atomically(path, Overwrite::Allow, |writer| {
+        write_to(writer, checkpoint)
+    })
+}
+
+/// Reads a checkpoint file. Whether its state fits its run is checked by
+/// [`crate::growth::Growth::resume`].
+pub fn read_checkpoint(path: &Path) -> Result<Checkpoint, FileError> {
+    let file = std::fs::File::open(path).map_err(|e| FileError::io(path, e))?;
+    read_from(std::io::BufReader::new(file))
+        .map_err(|why| FileError::invalid(path, format!("damaged checkpoint ({why})")))
+}
+
+/// The checkpoint as bytes (the file's contents), for callers that keep it elsewhere.
+pub fn checkpoint_to_bytes(checkpoint: &Checkpoint) -> Vec<u8> {
+    let mut bytes = Cursor::new(Vec::new());
+    write_to(&mut bytes, checkpoint).expect("writing to memory does not fail");
+    bytes.into_inner()
+}
+
+/// A checkpoint from the bytes of [`checkpoint_to_bytes`] (or of a checkpoint file).
+pub fn checkpoint_from_bytes(bytes: &[u8]) -> Result<Checkpoint, FileError> {
+    read_from(Cursor::new(bytes)).map_err(|why| {
+        FileError::invalid(
+            Path::new("checkpoint"),
+            format!("damaged checkpoint ({why})"),
+        )
+    })
 }

@@ -10,8 +10,11 @@ mod ply;
 mod text;
 
 pub use atomic::{check_destination, write_atomically, Overwrite};
-pub use checkpoint::{checkpoint_path, read_checkpoint, write_checkpoint, CHECKPOINT_FORMAT};
-pub use metadata::{Metadata, FORMAT_NAME, FORMAT_VERSION};
+pub use checkpoint::{
+    checkpoint_from_bytes, checkpoint_path, checkpoint_to_bytes, read_checkpoint, write_checkpoint,
+    CHECKPOINT_FORMAT, CHECKPOINT_FORMAT_VERSION,
+};
+pub use metadata::{Metadata, FORMAT_NAME, FORMAT_VERSION, IMPORTED_MODE};
 pub use npz::{read_npz, write_npz};
 pub use ply::write_ply;
 pub use text::{read_text, write_text};
@@ -33,23 +36,39 @@ pub enum FileError {
     /// The file system refused.
     #[error("{path}: {source}")]
     Io {
+        /// The file.
         path: PathBuf,
+        /// What the file system said.
         #[source]
         source: std::io::Error,
     },
     /// The output exists and overwriting was not allowed.
-    #[error("{path} already exists; pass --force to replace it")]
-    Exists { path: PathBuf },
+    #[error("{path} already exists; refusing to replace it")]
+    Exists {
+        /// The output.
+        path: PathBuf,
+    },
     /// The output's folder does not exist.
     #[error("{path}: folder {folder} does not exist; create it first or choose another path")]
-    MissingFolder { path: PathBuf, folder: PathBuf },
+    MissingFolder {
+        /// The output.
+        path: PathBuf,
+        /// Its missing folder.
+        folder: PathBuf,
+    },
     /// The file is not an aggregate file of a supported kind, or is damaged.
     #[error("{path}: {reason}")]
-    Invalid { path: PathBuf, reason: String },
+    Invalid {
+        /// The file.
+        path: PathBuf,
+        /// What is wrong with it.
+        reason: String,
+    },
 }
 
 impl FileError {
-    pub(crate) fn invalid(path: &std::path::Path, reason: impl Into<String>) -> Self {
+    /// A file that is not what it should be.
+    pub fn invalid(path: &std::path::Path, reason: impl Into<String>) -> Self {
         FileError::Invalid {
             path: path.to_path_buf(),
             reason: reason.into(),

@@ -126,7 +126,7 @@ pub fn read_text(path: &Path) -> Result<AggregateFile, FileError> {
             ));
         }
     }
-    let metadata = metadata.unwrap_or_else(|| Metadata::new("imported", n as u64));
+    let metadata = metadata.unwrap_or_else(|| Metadata::imported(n as u64));
     let events = (0..n as u64).collect();
     let aggregate = Aggregate::from_parts(positions, events)
         .map_err(|e| FileError::invalid(path, e.to_string()))?;

@@ -15,6 +15,7 @@ pub use projected_cast::projected_cast;
 pub use ray_sphere::{time_of_approach, time_of_impact};
 pub use rotating_cast::{
     rotating_cast, rotating_cast_brute_force, rotating_cast_until, RotatingBody, RotatingHit,
+    SPIN_CONTACT_TOLERANCE,
 };
 pub use sphere_cast::{sphere_cast, sphere_cast_brute_force};
 

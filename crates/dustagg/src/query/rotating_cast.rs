@@ -214,6 +214,10 @@ impl PlacementCache<'_> {
     }
 }
 
+/// Contact tolerance of every spinning collision in growth: the sticking pair ends at
+/// `2 + SPIN_CONTACT_TOLERANCE` at most (in `r0`).
+pub const SPIN_CONTACT_TOLERANCE: Real = 1e-10;
+
 /// First contact of the projectile `members` (body coordinates about its centre of mass,
 /// largest centre distance `projectile_radius`) moving as `motion` relative to the target in
 /// `grid`, which spins about `target_center` (grid coordinates) and has all centres within

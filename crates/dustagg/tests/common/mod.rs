@@ -1,4 +1,13 @@
-//! Statistics shared by the release-mode physics tests.
+//! Helpers shared by the integration tests: statistics of the release-mode physics tests,
+//! synthetic aggregates for the analysis tests, and runs that keep snapshots. Each test binary
+//! uses only some of them.
+#![allow(dead_code)]
+
+pub mod checkpoints;
+pub mod shapes;
+
+#[allow(unused_imports)]
+pub use shapes::*;
 
 /// Mean and standard error of the mean (sample variance with `n - 1`; a single value has
 /// error 0).

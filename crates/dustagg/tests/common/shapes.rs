@@ -1,5 +1,4 @@
-//! Shared synthetic aggregates for the analysis tests (not a test file of its own).
-#![allow(dead_code)]
+//! Synthetic aggregates for the analysis tests.
 
 use dustagg::math::Point;
 use rand::{RngExt, SeedableRng};

@@ -1,0 +1,452 @@
+//! What a growth run is: its parameters ([`GrowthParams`], exactly the fields of a run file),
+//! their validation ([`GrowthError`] names the run-file field at fault and the fix), and the
+//! small enums that describe a run. Everything else in `growth` builds on this module.
+
+use super::steps::{BrownianSteps, BrownianWalk, GasDrag};
+use serde::{Deserialize, Serialize};
+
+/// How hierarchical projectiles are built.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ProjectileKind {
+    /// Ballistic PCA aggregates of `N_p` monomers.
+    Pca,
+    /// Ballistic CCA aggregates of `N_p = 2^k` monomers.
+    Cca,
+}
+
+impl ProjectileKind {
+    /// The name used in run files and metadata.
+    pub fn name(self) -> &'static str {
+        match self {
+            ProjectileKind::Pca => "pca",
+            ProjectileKind::Cca => "cca",
+        }
+    }
+}
+
+/// How bodies move between collisions.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TrajectoryKind {
+    /// Straight lines (the paper's choice, the low-density limit).
+    #[default]
+    Ballistic,
+    /// Straight steps of one mean free path, each in a new random direction.
+    Brownian,
+}
+
+impl TrajectoryKind {
+    /// The name used in run files and metadata.
+    pub fn name(self) -> &'static str {
+        match self {
+            TrajectoryKind::Ballistic => "ballistic",
+            TrajectoryKind::Brownian => "brownian",
+        }
+    }
+}
+
+/// When a sequential (PCA or hierarchical) run stops.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stop {
+    /// After this many projectiles, the initial one included (paper Table `agg-mass`).
+    Projectiles(u64),
+    /// At the first projectile that brings the target to at least this many monomers.
+    Monomers(u64),
+}
+
+/// Largest aggregate the engine grows (the grid indexes monomers with 32-bit integers).
+pub const MAX_MONOMERS: u64 = (u32::MAX - 1) as u64;
+
+/// How an aggregate is grown.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum GrowthMode {
+    /// Ballistic particle-cluster aggregation: monomers added one at a time.
+    Pca,
+    /// Ballistic cluster-cluster aggregation: pairs of equal clusters, level by level.
+    Cca,
+    /// Hierarchical growth: a target grown from projectiles of `N_p` monomers.
+    Hierarchical,
+}
+
+impl GrowthMode {
+    /// The name used in run files and metadata.
+    pub fn name(self) -> &'static str {
+        match self {
+            GrowthMode::Pca => "pca",
+            GrowthMode::Cca => "cca",
+            GrowthMode::Hierarchical => "hierarchical",
+        }
+    }
+
+    /// The mode of a run-file name (`"pca"`, `"cca"`, `"hierarchical"`).
+    pub fn from_name(name: &str) -> Option<Self> {
+        [GrowthMode::Pca, GrowthMode::Cca, GrowthMode::Hierarchical]
+            .into_iter()
+            .find(|m| m.name() == name)
+    }
+
+    /// What `event[i]` of an aggregate grown in this mode means (stored in every file).
+    pub fn event_meaning(self) -> &'static str {
+        match self {
+            GrowthMode::Pca => "event k added monomer k (event 0 is the seed monomer)",
+            GrowthMode::Cca => "event[i] = i; every sub-cluster of level j is the contiguous block of 2^j monomers",
+            GrowthMode::Hierarchical => "event k added projectile k (event 0 is the initial target); a prefix of the file is the target at that stage",
+        }
+    }
+}
+
+/// Why a growth run cannot start.
+#[derive(Clone, Debug, thiserror::Error, PartialEq)]
+pub enum GrowthError {
+    /// An aggregate needs at least one monomer.
+    #[error("n = 0: an aggregate needs at least one monomer; give n >= 1")]
+    NoMonomers,
+    /// No size given.
+    #[error("no size: give n (monomers){}", if *.hierarchical { " or projectiles (count)" } else { "" })]
+    NoSize {
+        /// Whether the run is hierarchical (which may stop at a projectile count instead).
+        hierarchical: bool,
+    },
+    /// Both ways of stopping given.
+    #[error(
+        "both n and projectiles are given: hierarchical growth stops at one of them; give only one"
+    )]
+    TwoSizes,
+    /// CCA doubles the mass at every level.
+    #[error(
+        "{field} = {n} is not a power of two: CCA builds 2^k monomers; use {below} or {above}"
+    )]
+    NotPowerOfTwo {
+        /// The field at fault.
+        field: &'static str,
+        /// Its value.
+        n: u64,
+        /// The power of two below it.
+        below: u64,
+        /// The power of two above it.
+        above: u64,
+    },
+    /// Beyond what the grid can index.
+    #[error("{n} monomers exceed the largest supported size {max}; give a smaller size")]
+    TooLarge {
+        /// Monomers asked for.
+        n: u64,
+        /// The largest size.
+        max: u64,
+    },
+    /// A parameter that must be at least one is zero.
+    #[error("{field} = 0: give {field} >= 1")]
+    Zero {
+        /// The field at fault.
+        field: &'static str,
+    },
+    /// Hierarchical growth needs to know how projectiles are built.
+    #[error("hierarchical growth needs the projectile kind: give projectile = \"pca\" or \"cca\"")]
+    NoProjectileKind,
+    /// A hierarchical-only parameter in another mode.
+    #[error(
+        "{field} applies to hierarchical growth only; use mode = \"hierarchical\" or leave it out"
+    )]
+    NotHierarchical {
+        /// The field at fault.
+        field: &'static str,
+    },
+    // --- Brownian trajectories (growth::brownian) ---
+    /// Brownian trajectories without a step length.
+    #[error("brownian trajectories need a step length: give mean_free_path = L in r0, or the gas (gas_density_g_cm3 and temperature_k)")]
+    NoMeanFreePath,
+    /// Both a fixed step length and a gas to derive it from.
+    #[error("mean_free_path and the gas (gas_density_g_cm3, temperature_k) both set the step length; give one of them")]
+    TwoStepLengths,
+    /// `target_spin` where it does not apply.
+    #[error("target_spin applies to pca and hierarchical runs with rotation; give rotation = true with mode pca or hierarchical, or leave it out")]
+    TargetSpinWithoutRotation,
+    /// Gas parameters without Brownian trajectories.
+    #[error("the gas (gas_density_g_cm3, temperature_k) sets brownian step lengths only; give trajectory = \"brownian\" or leave the gas out")]
+    GasNotBrownian,
+    /// Gas parameters the drag law cannot use.
+    #[error("gas: {reason}")]
+    BadGas {
+        /// The drag model's complaint, naming the field.
+        reason: String,
+    },
+    /// A mean free path without Brownian trajectories.
+    #[error("mean_free_path applies to brownian trajectories only; give trajectory = \"brownian\" or leave it out")]
+    NotBrownian,
+    /// A step length that is not a positive finite number.
+    #[error("mean_free_path = {value}: give a finite length > 0 in r0")]
+    BadMeanFreePath {
+        /// The value given.
+        value: f64,
+    },
+    // --- runs in progress (growth::run) ---
+    /// `finish` before the last event.
+    #[error(
+        "the run is at event {next_event} of {total}: advance it to the end before finishing it"
+    )]
+    Unfinished {
+        /// The next event to run.
+        next_event: u64,
+        /// Events of the whole run.
+        total: u64,
+    },
+    /// A checkpoint that does not describe a state of its run.
+    #[error("damaged checkpoint ({reason})")]
+    BadCheckpoint {
+        /// What is wrong with it.
+        reason: String,
+    },
+}
+
+impl GrowthError {
+    /// The run-file field the error is about, if one is (so that a front end can name its own
+    /// spelling of it, such as a command-line flag).
+    pub fn field(&self) -> Option<&'static str> {
+        match self {
+            GrowthError::NoMonomers | GrowthError::TooLarge { .. } => Some("n"),
+            GrowthError::NoSize { .. } | GrowthError::TwoSizes => Some("n"),
+            GrowthError::NotPowerOfTwo { field, .. }
+            | GrowthError::Zero { field }
+            | GrowthError::NotHierarchical { field } => Some(field),
+            GrowthError::NoProjectileKind => Some("projectile"),
+            GrowthError::NoMeanFreePath
+            | GrowthError::NotBrownian
+            | GrowthError::BadMeanFreePath { .. } => Some("mean_free_path"),
+            GrowthError::TwoStepLengths | GrowthError::GasNotBrownian => Some("gas_density_g_cm3"),
+            GrowthError::BadGas { .. } => Some("gas_density_g_cm3"),
+            GrowthError::TargetSpinWithoutRotation => Some("target_spin"),
+            GrowthError::Unfinished { .. } | GrowthError::BadCheckpoint { .. } => None,
+        }
+    }
+}
+
+/// Parameters of a growth run (they are stored, as given, in every output file).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GrowthParams {
+    /// Growth mode.
+    pub mode: GrowthMode,
+    /// Monomers of the final aggregate (hierarchical: stop at the first projectile reaching it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub n: Option<u64>,
+    /// Seed of every random stream of the run.
+    pub seed: u64,
+    /// Hierarchical: how projectiles are built.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub projectile: Option<ProjectileKind>,
+    /// Hierarchical: monomers per projectile `N_p` (default 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub projectile_size: Option<u64>,
+    /// Hierarchical: stop after this many projectiles, the initial one included.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub projectiles: Option<u64>,
+    /// Hierarchical: draw projectiles from a pool of this many pre-built ones.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pool: Option<u64>,
+    /// Both bodies of every collision spin (thermal translation and rotation, `ch2-rot`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rotation: Option<bool>,
+    /// Hierarchical: projectiles are built with rotation.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub projectile_rotation: Option<bool>,
+    /// PCA and hierarchical runs with `rotation`: `Some(false)` spins the projectile only, the
+    /// paper's picture once the target has stopped rotating (`ch2-methods`, eq.
+    /// `circ-vel-N`). Default: both bodies spin.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub target_spin: Option<bool>,
+    /// How bodies move: ballistic (default) or Brownian (`growth::brownian`). Applies to the
+    /// run's own collisions; hierarchical projectiles are built ballistically.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trajectory: Option<TrajectoryKind>,
+    /// Brownian: the step length (mean free path), in `r0`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mean_free_path: Option<f64>,
+    /// Brownian, instead of `mean_free_path`: steps of one stopping length of each
+    /// collision's bodies in this gas ([`GasDrag`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gas: Option<GasDrag>,
+}
+
+impl GrowthParams {
+    /// A PCA or CCA run of `n` monomers.
+    pub fn new(mode: GrowthMode, n: u64, seed: u64) -> Self {
+        Self {
+            mode,
+            n: Some(n),
+            seed,
+            projectile: None,
+            projectile_size: None,
+            projectiles: None,
+            pool: None,
+            rotation: None,
+            projectile_rotation: None,
+            target_spin: None,
+            trajectory: None,
+            mean_free_path: None,
+            gas: None,
+        }
+    }
+
+    /// A hierarchical run with projectiles of `projectile_size` monomers built by `projectile`.
+    pub fn hierarchical(
+        projectile: ProjectileKind,
+        projectile_size: u64,
+        stop: Stop,
+        seed: u64,
+    ) -> Self {
+        let (n, projectiles) = match stop {
+            Stop::Monomers(n) => (Some(n), None),
+            Stop::Projectiles(k) => (None, Some(k)),
+        };
+        Self {
+            n,
+            projectile: Some(projectile),
+            projectile_size: Some(projectile_size),
+            projectiles,
+            ..Self::new(GrowthMode::Hierarchical, 0, seed)
+        }
+    }
+
+    /// Number of monomers the run ends with (hierarchical with `n`: rounded up to whole
+    /// projectiles).
+    pub fn final_size(&self) -> u64 {
+        let size = self.projectile_size.unwrap_or(1).max(1);
+        match (self.projectiles, self.n) {
+            (Some(k), _) => k.saturating_mul(size),
+            (None, Some(n)) => n.div_ceil(size).saturating_mul(size),
+            (None, None) => 0,
+        }
+    }
+
+    /// When a sequential run stops (`projectiles` first, then `n`; parameters valid).
+    pub fn stop(&self) -> Stop {
+        match (self.projectiles, self.n) {
+            (Some(k), _) => Stop::Projectiles(k),
+            (None, n) => Stop::Monomers(n.unwrap_or(1)),
+        }
+    }
+
+    /// Monomers of every projectile (`N_p`; 1 for PCA and CCA).
+    pub fn projectile_monomers(&self) -> u64 {
+        self.projectile_size.unwrap_or(1).max(1)
+    }
+
+    /// The same run with Brownian trajectories of step `mean_free_path` (in `r0`).
+    pub fn with_brownian(mut self, mean_free_path: f64) -> Self {
+        self.trajectory = Some(TrajectoryKind::Brownian);
+        self.mean_free_path = Some(mean_free_path);
+        self
+    }
+
+    /// The Brownian steps of the run, if its trajectories are Brownian (parameters valid).
+    pub fn brownian_walk(&self) -> Option<BrownianSteps> {
+        match (self.trajectory, self.mean_free_path, self.gas) {
+            (Some(TrajectoryKind::Brownian), Some(mean_free_path), _) => {
+                Some(BrownianSteps::Fixed(BrownianWalk { mean_free_path }))
+            }
+            (Some(TrajectoryKind::Brownian), None, Some(gas)) => Some(BrownianSteps::Gas(gas)),
+            _ => None,
+        }
+    }
+
+    /// Checks the Brownian fields: a finite positive step exactly when trajectories are
+    /// Brownian.
+    fn validate_trajectory(&self) -> Result<(), GrowthError> {
+        let brownian = self.trajectory == Some(TrajectoryKind::Brownian);
+        if let Some(gas) = self.gas {
+            if !brownian {
+                return Err(GrowthError::GasNotBrownian);
+            }
+            if self.mean_free_path.is_some() {
+                return Err(GrowthError::TwoStepLengths);
+            }
+            return gas.validate().map_err(|e| GrowthError::BadGas {
+                reason: e.to_string(),
+            });
+        }
+        match (brownian, self.mean_free_path) {
+            (true, None) => Err(GrowthError::NoMeanFreePath),
+            (false, Some(_)) => Err(GrowthError::NotBrownian),
+            (true, Some(value)) if !(value.is_finite() && value > 0.0) => {
+                Err(GrowthError::BadMeanFreePath { value })
+            }
+            _ => Ok(()),
+        }
+    }
+
+    /// Checks the parameters before any work is done.
+    pub fn validate(&self) -> Result<(), GrowthError> {
+        self.validate_trajectory()?;
+        if self.target_spin.is_some()
+            && (self.rotation != Some(true) || self.mode == GrowthMode::Cca)
+        {
+            return Err(GrowthError::TargetSpinWithoutRotation);
+        }
+        let hierarchical = self.mode == GrowthMode::Hierarchical;
+        if !hierarchical {
+            for (field, given) in [
+                ("projectile", self.projectile.is_some()),
+                ("projectile_size", self.projectile_size.is_some()),
+                ("projectiles", self.projectiles.is_some()),
+                ("pool", self.pool.is_some()),
+                ("projectile_rotation", self.projectile_rotation.is_some()),
+            ] {
+                if given {
+                    return Err(GrowthError::NotHierarchical { field });
+                }
+            }
+        }
+        match (self.n, self.projectiles) {
+            (None, None) => return Err(GrowthError::NoSize { hierarchical }),
+            (Some(_), Some(_)) => return Err(GrowthError::TwoSizes),
+            (Some(0), _) => return Err(GrowthError::NoMonomers),
+            (_, Some(0)) => {
+                return Err(GrowthError::Zero {
+                    field: "projectiles",
+                })
+            }
+            _ => {}
+        }
+        if hierarchical {
+            let kind = self.projectile.ok_or(GrowthError::NoProjectileKind)?;
+            let size = self.projectile_size.unwrap_or(1);
+            if size == 0 {
+                return Err(GrowthError::Zero {
+                    field: "projectile_size",
+                });
+            }
+            if self.pool == Some(0) {
+                return Err(GrowthError::Zero { field: "pool" });
+            }
+            if kind == ProjectileKind::Cca && !size.is_power_of_two() {
+                let above = size.next_power_of_two();
+                return Err(GrowthError::NotPowerOfTwo {
+                    field: "projectile_size",
+                    n: size,
+                    below: above / 2,
+                    above,
+                });
+            }
+        }
+        let n = self.final_size();
+        if n > MAX_MONOMERS {
+            return Err(GrowthError::TooLarge {
+                n,
+                max: MAX_MONOMERS,
+            });
+        }
+        if let (GrowthMode::Cca, Some(n)) = (self.mode, self.n) {
+            if !n.is_power_of_two() {
+                let above = n.next_power_of_two();
+                return Err(GrowthError::NotPowerOfTwo {
+                    field: "n",
+                    n,
+                    below: above / 2,
+                    above,
+                });
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,53 @@
+//! [`Progress`]: how a run reports what it has done and how a caller asks it to stop.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+
+/// Receives progress reports of a run and may ask it to stop. Work is counted in monomers
+/// placed for sequential (PCA, hierarchical) runs and in collisions for CCA. Every method must
+/// be cheap: `advance` is called from worker threads.
+pub trait Progress: Sync {
+    /// Called at the start of every [`super::Growth::advance`]: the work of the whole run and
+    /// the part of it already done (by earlier calls, or before a resume).
+    fn start(&self, _total: u64, _done: u64) {}
+    /// Reports that `amount` more units of work are done.
+    fn advance(&self, _amount: u64) {}
+    /// Polled between events: `true` makes the run stop at the next event boundary, from where
+    /// it can be snapshotted or advanced again (for Ctrl-C, or a time limit).
+    fn stop_requested(&self) -> bool {
+        false
+    }
+}
+
+/// A progress sink that ignores every report and never stops a run.
+pub struct NoProgress;
+
+impl Progress for NoProgress {}
+
+/// A flag that stops a run when raised, from any thread (a signal handler, another task);
+/// clones share the flag.
+#[derive(Clone, Debug, Default)]
+pub struct StopFlag(Arc<AtomicBool>);
+
+impl StopFlag {
+    /// A lowered flag.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Asks every run watching this flag to stop.
+    pub fn raise(&self) {
+        self.0.store(true, Ordering::Relaxed);
+    }
+
+    /// Whether the flag is raised.
+    pub fn is_raised(&self) -> bool {
+        self.0.load(Ordering::Relaxed)
+    }
+}
+
+impl Progress for StopFlag {
+    fn stop_requested(&self) -> bool {
+        self.is_raised()
+    }
+}

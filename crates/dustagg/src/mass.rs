@@ -1,0 +1,140 @@
+//! Mass distribution of a body of equal monomers: centre of mass, central second moments and
+//! the inertia tensor (monomers as homogeneous solid spheres). This is the one definition that
+//! growth (spinning bodies), the aggregate and the analysis share.
+//!
+//! Units: lengths in `r0`, masses in monomer masses `m0`, so the inertia tensor is in
+//! `m0 r0^2`. Sums run over fixed chunks of [`CHUNK`] monomers combined in a fixed order, so
+//! every result is bit-identical on any number of threads.
+
+use crate::math::Point;
+use glam::DMat3;
+use rayon::prelude::*;
+
+/// Monomers per chunk of the parallel sums (results do not depend on the thread count).
+pub const CHUNK: usize = 1 << 15;
+
+/// Moment of inertia of one monomer about its own centre, in `m0 r0^2` (a solid sphere: 2/5).
+pub const MONOMER_OWN_INERTIA: f64 = 0.4;
+
+/// Sum of the positions, by chunks in a fixed order.
+pub fn position_sum(positions: &[Point]) -> Point {
+    positions
+        .par_chunks(CHUNK)
+        .map(|chunk| chunk.iter().fold(Point::ZERO, |s, p| s + *p))
+        .collect::<Vec<_>>()
+        .iter()
+        .fold(Point::ZERO, |s, p| s + *p)
+}
+
+/// Centre of mass of equal-mass monomers; the origin for an empty slice.
+pub fn center_of_mass(positions: &[Point]) -> Point {
+    if positions.is_empty() {
+        return Point::ZERO;
+    }
+    position_sum(positions) / positions.len() as f64
+}
+
+/// Sum and largest value of the squared distances of the positions from `center`.
+pub fn squared_distances_from(positions: &[Point], center: Point) -> (f64, f64) {
+    positions
+        .par_chunks(CHUNK)
+        .map(|chunk| {
+            chunk.iter().fold((0.0, 0.0), |(sum, max), p| {
+                let d2 = (*p - center).length_squared();
+                (sum + d2, f64::max(max, d2))
+            })
+        })
+        .collect::<Vec<(f64, f64)>>()
+        .iter()
+        .fold((0.0, 0.0), |(s, m), &(ps, pm)| (s + ps, f64::max(m, pm)))
+}
+
+/// Radius of gyration about the centre of mass, `sqrt(sum_i |x_i - x_com|^2 / N)` (paper eq.
+/// `r-gyr`), in `r0`; 0 when empty.
+pub fn radius_of_gyration(positions: &[Point]) -> f64 {
+    if positions.is_empty() {
+        return 0.0;
+    }
+    let (sum, _) = squared_distances_from(positions, center_of_mass(positions));
+    (sum / positions.len() as f64).sqrt()
+}
+
+/// Second moments `sum r r^T` about `center`, as `[xx, yy, zz, xy, xz, yz]`.
+pub fn second_moments_about(positions: &[Point], center: Point) -> [f64; 6] {
+    let partial: Vec<[f64; 6]> = positions
+        .par_chunks(CHUNK)
+        .map(|chunk| {
+            let mut s = [0.0; 6];
+            for p in chunk {
+                let r = *p - center;
+                s[0] += r.x * r.x;
+                s[1] += r.y * r.y;
+                s[2] += r.z * r.z;
+                s[3] += r.x * r.y;
+                s[4] += r.x * r.z;
+                s[5] += r.y * r.z;
+            }
+            s
+        })
+        .collect();
+    let mut s = [0.0; 6];
+    for p in &partial {
+        for (a, b) in s.iter_mut().zip(p) {
+            *a += b;
+        }
+    }
+    s
+}
+
+/// Inertia tensor of `n` solid unit spheres whose central second moments are `central`
+/// (`[xx, yy, zz, xy, xz, yz]` about the centre of mass):
+/// `I = sum_i (|r_i|^2 1 - r_i r_i^T) + n (2/5) 1`.
+pub fn inertia_from_central_moments(n: usize, central: [f64; 6]) -> DMat3 {
+    let own = MONOMER_OWN_INERTIA * n as f64;
+    let [xx, yy, zz, xy, xz, yz] = central;
+    DMat3::from_cols_array(&[
+        yy + zz + own,
+        -xy,
+        -xz,
+        -xy,
+        xx + zz + own,
+        -yz,
+        -xz,
+        -yz,
+        xx + yy + own,
+    ])
+}
+
+/// Inertia tensor about the centre of mass of monomers at `positions` (zero when empty).
+pub fn inertia_tensor(positions: &[Point]) -> DMat3 {
+    if positions.is_empty() {
+        return DMat3::ZERO;
+    }
+    let center = center_of_mass(positions);
+    inertia_from_central_moments(positions.len(), second_moments_about(positions, center))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_dimer_has_the_moments_of_two_spheres_on_an_axis() {
+        let dimer = [Point::ZERO, Point::new(2.0, 0.0, 0.0)];
+        assert_eq!(center_of_mass(&dimer), Point::new(1.0, 0.0, 0.0));
+        let inertia = inertia_tensor(&dimer);
+        assert!((inertia.x_axis.x - 0.8).abs() < 1e-15);
+        assert!((inertia.y_axis.y - 2.8).abs() < 1e-15);
+        assert!((inertia.z_axis.z - 2.8).abs() < 1e-15);
+        assert_eq!(inertia_tensor(&[]), DMat3::ZERO);
+    }
+
+    #[test]
+    fn chunked_sums_equal_a_serial_sum_within_one_chunk() {
+        let points: Vec<Point> = (0..1000)
+            .map(|i| Point::new(i as f64 * 0.37, (i as f64).sin(), 1.0 / (1.0 + i as f64)))
+            .collect();
+        let serial = points.iter().fold(Point::ZERO, |s, p| s + *p);
+        assert_eq!(position_sum(&points), serial);
+    }
+}

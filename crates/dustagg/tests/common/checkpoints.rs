@@ -1,0 +1,21 @@
+//! Runs that keep a snapshot every so many events, for the resume tests.
+
+use dustagg::growth::{Advanced, Checkpoint, Growth, GrowthParams, Grown, NoProgress};
+
+/// Grows `params` in steps of `every` events, snapshotting after each step but the last;
+/// returns the finished run and the snapshots.
+pub fn grow_with_snapshots(params: &GrowthParams, every: u64) -> (Grown, Vec<Checkpoint>) {
+    let mut growth = Growth::start(params).expect("valid parameters");
+    let mut snapshots = Vec::new();
+    while growth.advance(every, &NoProgress) != Advanced::Finished {
+        snapshots.push(growth.snapshot());
+    }
+    (growth.finish().expect("finished"), snapshots)
+}
+
+/// Continues `checkpoint` to the end.
+pub fn finish_from(checkpoint: Checkpoint) -> Grown {
+    let mut growth = Growth::resume(checkpoint).expect("a checkpoint of a valid run");
+    growth.advance(u64::MAX, &NoProgress);
+    growth.finish().expect("finished")
+}
