@@ -8,7 +8,7 @@ use dustagg::analysis::{
     toothing_radius, transition_at_stages, CrossSectionOptions, FractalMethod, Geometry,
     ProfileBins, ReportOptions, TransitionOptions,
 };
-use dustagg::growth::projectile::{FreshProjectiles, ProjectileSource};
+use dustagg::growth::{FreshProjectiles, ProjectileSource};
 use dustagg::growth::{GrowthMode, GrowthParams, ProjectileKind};
 use dustagg::io::{check_destination, read_aggregate, write_atomically, Overwrite};
 use serde_json::json;
@@ -71,8 +71,7 @@ pub fn run(args: AnalyzeArgs) -> anyhow::Result<()> {
     };
     let file = read_aggregate(&args.file)?;
     let a = &file.aggregate;
-    let params: Option<GrowthParams> =
-        serde_json::from_value(file.metadata.parameters.clone()).ok();
+    let params: Option<GrowthParams> = file.metadata.parameters;
     let fractal = fractal_method(params.as_ref());
     let options = ReportOptions {
         bins,
@@ -87,9 +86,9 @@ pub fn run(args: AnalyzeArgs) -> anyhow::Result<()> {
     let report = structure_report(a.positions(), a.events(), &options).with_context(context)?;
     let mut json = serde_json::to_value(&report)?;
     json["file"] = json!(args.file.display().to_string());
-    json["mode"] = json!(file.metadata.mode);
+    json["mode"] = json!(file.metadata.mode_name());
     json["seed"] = json!(file.metadata.seed);
-    json["parameters"] = file.metadata.parameters.clone();
+    json["parameters"] = json!(file.metadata.parameters);
 
     let stages = halving_stages(a.events(), args.stages);
     let layers = transition_at_stages(a.positions(), &stages, bins, &TransitionOptions::default())
@@ -155,7 +154,7 @@ pub fn run(args: AnalyzeArgs) -> anyhow::Result<()> {
         "{}: {} monomers ({})",
         args.file.display(),
         report.n,
-        file.metadata.mode
+        file.metadata.mode_name()
     )?;
     for (label, key) in [
         ("r_g [r0]", "r_g"),

@@ -1,20 +1,18 @@
 //! `dustagg grow`: grow an aggregate from flags or a TOML run file and write it as `.npz`.
-//! Sequential runs (PCA, hierarchical) write checkpoints and can be resumed.
+//! Every run writes checkpoints and can be resumed.
 
 use crate::{progress::Bar, run_file};
 use anyhow::{bail, Context};
 use clap::{Args, ValueEnum};
-use dustagg::growth::sequential::{CheckpointSink, SequentialState};
 use dustagg::growth::{
-    grow, grow_hierarchical, GasDrag, GrowthMode, GrowthParams, ProjectileKind, TrajectoryKind,
+    Advanced, GasDrag, Growth, GrowthMode, GrowthParams, ProjectileKind, TrajectoryKind,
 };
 use dustagg::io::{
     check_destination, checkpoint_path, read_checkpoint, read_npz, write_checkpoint, write_npz,
-    AggregateFile, FileError, Metadata, Overwrite,
+    AggregateFile, Overwrite,
 };
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::time::Instant;
 
 /// The embedded default run: a BPCA of 10^5 monomers.
 fn default_run() -> GrowthParams {
@@ -22,7 +20,8 @@ fn default_run() -> GrowthParams {
 }
 /// Where the default run writes.
 const DEFAULT_OUTPUT: &str = "out/bpca-100000-seed1.npz";
-/// Monomers between checkpoints by default (about half a minute of BPCA on two cores).
+/// Monomers (CCA: collisions) between checkpoints by default (about half a minute of BPCA on
+/// two cores).
 const DEFAULT_CHECKPOINT_MONOMERS: u64 = 10_000_000;
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
@@ -115,7 +114,7 @@ pub struct GrowArgs {
     /// Replace the output file if it exists.
     #[arg(long)]
     pub force: bool,
-    /// Events between checkpoints of a PCA or hierarchical run (default: 10^7 monomers' worth).
+    /// Events between checkpoints (projectiles; CCA: collisions; default: 10^7 monomers' worth).
     #[arg(long, allow_negative_numbers = true)]
     pub checkpoint_every: Option<u64>,
     /// Continue from the checkpoint OUTPUT.checkpoint of an interrupted run.
@@ -152,12 +151,9 @@ fn gas_from(args: &GrowArgs, file: &run_file::RunFile) -> anyhow::Result<Option<
 const DEFAULT_R0_UM: f64 = 0.5;
 
 fn mode_from_name(name: &str) -> anyhow::Result<GrowthMode> {
-    match name {
-        "pca" => Ok(GrowthMode::Pca),
-        "cca" => Ok(GrowthMode::Cca),
-        "hierarchical" => Ok(GrowthMode::Hierarchical),
-        other => bail!("mode = {other:?} is unknown; use \"pca\", \"cca\" or \"hierarchical\""),
-    }
+    GrowthMode::from_name(name).ok_or_else(|| {
+        anyhow::anyhow!("mode = {name:?} is unknown; use \"pca\", \"cca\" or \"hierarchical\"")
+    })
 }
 
 /// Ballistic is the default and is stored as no field, so that the same run always has the
@@ -175,18 +171,6 @@ fn projectile_from_name(name: &str) -> anyhow::Result<ProjectileKind> {
         "pca" => Ok(ProjectileKind::Pca),
         "cca" => Ok(ProjectileKind::Cca),
         other => bail!("projectile = {other:?} is unknown; use \"pca\" or \"cca\""),
-    }
-}
-
-/// Writes each checkpoint atomically to `OUTPUT.checkpoint`.
-struct CheckpointFile<'a> {
-    path: PathBuf,
-    params: &'a GrowthParams,
-}
-
-impl CheckpointSink for CheckpointFile<'_> {
-    fn save(&mut self, state: &SequentialState) -> Result<(), FileError> {
-        write_checkpoint(&self.path, self.params, state)
     }
 }
 
@@ -249,10 +233,6 @@ pub fn run(args: GrowArgs) -> anyhow::Result<()> {
     if checkpoint_every == Some(0) {
         bail!("checkpoint_every = 0: give a number of events >= 1");
     }
-    let sequential = mode != GrowthMode::Cca;
-    if !sequential && (checkpoint_every.is_some() || args.resume) {
-        bail!("CCA runs are not checkpointed (2^20 monomers take about a second); leave out --checkpoint-every and --resume");
-    }
     let output = match args.output.or(file.output) {
         Some(path) => path,
         None if embedded_default => PathBuf::from(DEFAULT_OUTPUT),
@@ -271,7 +251,7 @@ pub fn run(args: GrowArgs) -> anyhow::Result<()> {
             .context("cannot create folder out/")?;
         if !args.force && output.exists() {
             if let Ok(existing) = read_npz(&output) {
-                if existing.metadata.parameters == serde_json::to_value(params)? {
+                if existing.metadata.holds_run(&params) {
                     writeln!(
                         std::io::stdout(),
                         "{} already holds this run (same parameters and seed); its summary:",
@@ -292,15 +272,20 @@ pub fn run(args: GrowArgs) -> anyhow::Result<()> {
                 checkpoint.display()
             );
         }
-        let (saved, state) = read_checkpoint(&checkpoint)?;
-        if saved != params {
+        let damaged =
+            |e: &dyn std::fmt::Display| anyhow::anyhow!("{e}; delete it and run without --resume");
+        let saved = read_checkpoint(&checkpoint).map_err(|e| damaged(&e))?;
+        if *saved.params() != params {
             bail!(
                 "--resume: {} belongs to another run ({}); give the same parameters or delete it",
                 checkpoint.display(),
-                serde_json::to_string(&saved)?
+                serde_json::to_string(saved.params())?
             );
         }
-        Some(state)
+        Some(
+            Growth::resume(saved)
+                .map_err(|e| damaged(&format!("{}: {e}", checkpoint.display())))?,
+        )
     } else {
         None
     };
@@ -312,36 +297,19 @@ pub fn run(args: GrowArgs) -> anyhow::Result<()> {
     }
 
     let bar = Bar::new(&format!("{} n={}", mode.name(), params.final_size()));
-    let started = Instant::now();
-    let (aggregate, stats) = if sequential {
-        let every = checkpoint_every
-            .unwrap_or((DEFAULT_CHECKPOINT_MONOMERS / params.projectile_size.unwrap_or(1)).max(1));
-        let mut sink = CheckpointFile {
-            path: checkpoint.clone(),
-            params: &params,
-        };
-        grow_hierarchical(&params, resume, &bar, Some((&mut sink, every)))?
-    } else {
-        grow(&params, &bar)?
+    let mut growth = match resume {
+        Some(growth) => growth,
+        None => Growth::start(&params)?,
     };
-    let wall_time = started.elapsed().as_secs_f64();
-    bar.finish();
-
-    let mut metadata = Metadata::new(mode.name(), aggregate.len() as u64);
-    metadata.seed = Some(params.seed);
-    metadata.parameters = serde_json::to_value(params)?;
-    metadata.wall_time_s = Some(wall_time);
-    metadata.stats = serde_json::to_value(stats)?;
-    metadata.event_meaning = match mode {
-        GrowthMode::Pca => "event k added monomer k (event 0 is the seed monomer)",
-        GrowthMode::Cca => "event[i] = i; every sub-cluster of level j is the contiguous block of 2^j monomers",
-        GrowthMode::Hierarchical => "event k added projectile k (event 0 is the initial target); a prefix of the file is the target at that stage",
+    let every = checkpoint_every
+        .unwrap_or((DEFAULT_CHECKPOINT_MONOMERS / params.projectile_monomers()).max(1));
+    while growth.advance(every, &bar) != Advanced::Finished {
+        write_checkpoint(&checkpoint, &growth.snapshot())?;
     }
-    .to_string();
-    let file = AggregateFile {
-        aggregate,
-        metadata,
-    };
+    bar.finish();
+    let grown = growth.finish()?;
+    let (stats, wall_time) = (grown.stats, grown.wall_time_s);
+    let file = AggregateFile::from(grown);
     write_npz(&output, &file, overwrite)?;
     if checkpoint.exists() {
         std::fs::remove_file(&checkpoint)
@@ -364,7 +332,7 @@ fn print_summary(file: &AggregateFile) -> std::io::Result<()> {
         std::io::stdout(),
         "{} monomers ({}): r_g = {:.3} r0, r_out = {:.3} r0, phi_out = {:.5}, phi_c = {}",
         a.len(),
-        file.metadata.mode,
+        file.metadata.mode_name(),
         a.radius_of_gyration(),
         a.outer_radius(),
         a.filling_factor_outer(),

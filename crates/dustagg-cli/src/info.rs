@@ -8,7 +8,7 @@ use serde_json::json;
 use std::io::Write;
 use std::path::PathBuf;
 
-/// Tolerance of the contact check, in units of r0 (DESIGN section 2).
+/// Tolerance of the contact check, in units of r0 (exact hit-and-stick: touching pairs at 2 r0).
 const CONTACT_TOLERANCE: f64 = 1e-9;
 
 /// Arguments of `dustagg info`.
@@ -36,7 +36,7 @@ pub fn run(args: InfoArgs) -> anyhow::Result<()> {
         "phi_out": a.filling_factor_outer(),
         "phi_c": a.filling_factor_characteristic(),
         "events": a.event_count(),
-        "mode": file.metadata.mode,
+        "mode": file.metadata.mode_name(),
         "seed": file.metadata.seed,
         "metadata": file.metadata,
     });
@@ -64,7 +64,7 @@ pub fn run(args: InfoArgs) -> anyhow::Result<()> {
     writeln!(
         std::io::stdout(),
         "mode      {} (seed {})",
-        file.metadata.mode,
+        file.metadata.mode_name(),
         file.metadata.seed.map_or("-".into(), |s| s.to_string())
     )?;
     writeln!(std::io::stdout(), "n         {}", a.len())?;
@@ -97,7 +97,11 @@ pub fn run(args: InfoArgs) -> anyhow::Result<()> {
             file.metadata.dustagg_version
         )?;
     }
-    writeln!(std::io::stdout(), "params    {}", file.metadata.parameters)?;
+    writeln!(
+        std::io::stdout(),
+        "params    {}",
+        serde_json::to_string(&file.metadata.parameters)?
+    )?;
     if let Some(contacts) = summary.get("contacts") {
         writeln!(std::io::stdout(), "contacts  {contacts}")?;
     }

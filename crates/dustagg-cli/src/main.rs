@@ -7,6 +7,7 @@ use std::process::ExitCode;
 mod analyze;
 mod disk;
 mod export;
+mod flags;
 mod grow;
 mod info;
 mod paper;
@@ -74,7 +75,7 @@ fn main() -> ExitCode {
         // A closed pipe (`dustagg info ... | head`) is not a failure of the command.
         Err(error) if is_broken_pipe(&error) => ExitCode::SUCCESS,
         Err(error) => {
-            eprintln!("error: {error:#}");
+            eprintln!("error: {error:#}{}", flags::hint(&error));
             ExitCode::from(2)
         }
     }

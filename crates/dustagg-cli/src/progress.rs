@@ -37,8 +37,9 @@ impl Bar {
 }
 
 impl dustagg::growth::Progress for Bar {
-    fn start(&self, total: u64) {
+    fn start(&self, total: u64, done: u64) {
         self.bar.set_length(total);
+        self.bar.set_position(done);
     }
 
     fn advance(&self, amount: u64) {

@@ -2,10 +2,9 @@
 //! temporary folder: report, figures, claims, the report equal to `summary.json`, the cache,
 //! and runs resumed from checkpoints ending bit-identical to uninterrupted ones.
 
-use dustagg::growth::sequential::{CheckpointSink, SequentialState};
-use dustagg::growth::{grow_hierarchical, GrowthParams, NoProgress};
-use dustagg::io::{checkpoint_path, read_npz, write_checkpoint, FileError};
-use std::path::{Path, PathBuf};
+use dustagg::growth::{Advanced, Growth, NoProgress};
+use dustagg::io::{checkpoint_path, read_npz, write_checkpoint};
+use std::path::Path;
 use std::process::{Command, Output};
 use std::time::Instant;
 
@@ -170,23 +169,6 @@ fn paper_writes_report_figures_and_claims_and_reuses_its_cache() {
     );
 }
 
-/// Writes the first checkpoint it is given and stops the run: what a kill right after a
-/// checkpoint leaves behind.
-struct StopAfterFirst {
-    path: PathBuf,
-    params: GrowthParams,
-}
-
-impl CheckpointSink for StopAfterFirst {
-    fn save(&mut self, state: &SequentialState) -> Result<(), FileError> {
-        write_checkpoint(&self.path, &self.params, state)?;
-        Err(FileError::Io {
-            path: self.path.clone(),
-            source: std::io::Error::other("stopped by the test"),
-        })
-    }
-}
-
 /// The bytes of member `name` of the zip archive `path`.
 fn member(path: &Path, name: &str) -> Vec<u8> {
     let mut archive = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
@@ -241,16 +223,18 @@ fn paper_resumes_interrupted_runs_from_their_checkpoints_bit_for_bit() {
     let stopped = ["pca-np1-seed1", "cca-np64-seed1", "cca-rot-np1-seed1"];
     for stem in stopped {
         let file = read_npz(&whole_runs.join(format!("{stem}.npz"))).unwrap();
-        let params: GrowthParams = serde_json::from_value(file.metadata.parameters).unwrap();
+        let params = file.metadata.parameters.unwrap();
         let projectiles = params.projectiles.unwrap();
-        let mut sink = StopAfterFirst {
-            path: checkpoint_path(&runs.join(format!("{stem}.npz"))),
-            params,
-        };
+        let path = checkpoint_path(&runs.join(format!("{stem}.npz")));
+        // What a kill right after the first checkpoint leaves behind.
+        let mut growth = Growth::start(&params).unwrap();
         let every = (projectiles / 3).max(1);
-        let result = grow_hierarchical(&params, None, &NoProgress, Some((&mut sink, every)));
-        assert!(result.is_err(), "{stem}: the sink stops the run");
-        assert!(sink.path.exists(), "{stem}");
+        assert_eq!(
+            growth.advance(every, &NoProgress),
+            Advanced::Paused,
+            "{stem}"
+        );
+        write_checkpoint(&path, &growth.snapshot()).unwrap();
     }
     let damaged = checkpoint_path(&runs.join("pca-np8-seed1.npz"));
     std::fs::write(&damaged, b"cut short").unwrap();

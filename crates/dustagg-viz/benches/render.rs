@@ -5,7 +5,7 @@
 //! monomers grown on the spot; `cargo bench -p dustagg-viz --bench render -- FILE.npz ...`
 //! renders existing files instead (e.g. `dustagg grow --mode pca --n 10000000 -o big.npz`).
 
-use dustagg::growth::{grow_pca, NoProgress};
+use dustagg::growth::{grow, GrowthMode, GrowthParams};
 use dustagg_viz::render::{render, RenderOptions, Scene};
 use std::time::Instant;
 
@@ -38,7 +38,8 @@ fn main() {
         .collect();
     if files.is_empty() {
         for n in [100_000, 1_000_000] {
-            let (aggregate, _) = grow_pca(n, 1, &NoProgress);
+            let params = GrowthParams::new(GrowthMode::Pca, n as u64, 1);
+            let aggregate = grow(&params).expect("valid parameters").aggregate;
             bench(
                 &format!("pca:{n}"),
                 aggregate.positions(),

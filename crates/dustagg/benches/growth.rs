@@ -4,7 +4,7 @@
 //! e.g. `cargo bench -p dustagg --bench growth -- pca:1000000 cca:1048576`. Each case runs in
 //! a fresh process so that its peak resident memory (VmHWM) is its own.
 
-use dustagg::growth::{grow, GrowthMode, GrowthParams, Grown};
+use dustagg::growth::{grow, Grown, GrowthMode, GrowthParams};
 use std::time::Instant;
 
 fn peak_rss_bytes() -> Option<u64> {
@@ -57,7 +57,9 @@ fn main() {
         };
         let n: u64 = n.parse().expect("N is an integer");
         let start = Instant::now();
-        let Grown { aggregate, stats, .. } = grow(&GrowthParams::new(mode, n, 1)).expect("valid parameters");
+        let Grown {
+            aggregate, stats, ..
+        } = grow(&GrowthParams::new(mode, n, 1)).expect("valid parameters");
         let wall = start.elapsed().as_secs_f64();
         let peak = peak_rss_bytes().unwrap_or(0);
         println!(

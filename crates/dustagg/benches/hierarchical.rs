@@ -9,7 +9,7 @@ use dustagg::growth::Stop;
 mod common;
 use common::Tenths;
 
-use dustagg::growth::{grow_with, GrowthParams, Grown, ProjectileKind};
+use dustagg::growth::{grow_with, Grown, GrowthParams, ProjectileKind};
 use std::time::Instant;
 
 /// Table agg-mass, PCA column: (N_p, final N / N_p).

@@ -87,7 +87,11 @@ fn brownian_growth_differs_from_ballistic_and_ballistic_is_the_default() {
     let b = grow(&ballistic.with_brownian(2.0)).unwrap();
     assert_ne!(a, b.aggregate);
     // Brownian statistics count straight steps: many per collision at L = 2.
-    assert!(b.stats.trajectories > 20 * b.stats.collisions, "{:?}", b.stats);
+    assert!(
+        b.stats.trajectories > 20 * b.stats.collisions,
+        "{:?}",
+        b.stats
+    );
 }
 
 #[test]

@@ -1,7 +1,7 @@
 //! Hierarchical growth: invariants, storage order, stopping rules, determinism and resume.
 
 use dustagg::contact::check_contacts;
-use dustagg::growth::{grow, GrowthMode, GrowthParams, Grown, ProjectileKind, Stop};
+use dustagg::growth::{grow, Grown, GrowthMode, GrowthParams, ProjectileKind, Stop};
 
 mod common;
 use common::checkpoints::{finish_from, grow_with_snapshots};

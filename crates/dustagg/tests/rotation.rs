@@ -6,7 +6,7 @@ mod common;
 use common::mean_and_error;
 
 use dustagg::contact::check_contacts;
-use dustagg::growth::{grow, GrowthMode, GrowthParams, Grown, ProjectileKind, Stop};
+use dustagg::growth::{grow, Grown, GrowthMode, GrowthParams, ProjectileKind, Stop};
 
 const TOLERANCE: f64 = 1e-9;
 
@@ -137,8 +137,12 @@ fn target_rotation_matters_less_as_the_target_grows() {
     // small and a large target.
     let seeds = 40;
     let added_phi = |seed: u64, target_spin: bool, from: usize, to: usize| -> f64 {
-        let mut params =
-            GrowthParams::hierarchical(ProjectileKind::Pca, 4, Stop::Projectiles(to as u64 / 4), seed);
+        let mut params = GrowthParams::hierarchical(
+            ProjectileKind::Pca,
+            4,
+            Stop::Projectiles(to as u64 / 4),
+            seed,
+        );
         params.rotation = Some(true);
         params.target_spin = (!target_spin).then_some(false);
         let a = grow(&params).unwrap().aggregate;

@@ -17,11 +17,10 @@
 //! checkpoint is deleted once the run's aggregate is written.
 
 use anyhow::{bail, Context};
-use dustagg::growth::sequential::{CheckpointSink, SequentialState, Stop};
-use dustagg::growth::{grow_hierarchical, GrowthParams, Progress, ProjectileKind};
+use dustagg::growth::{Advanced, Growth, GrowthParams, Progress, ProjectileKind, Stop};
 use dustagg::io::{
     checkpoint_path, read_checkpoint, read_npz, write_checkpoint, write_npz, AggregateFile,
-    FileError, Metadata, Overwrite,
+    FileError, Overwrite,
 };
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -189,10 +188,6 @@ pub const CHECKS_PER_RUN: u64 = 16;
 /// Default seconds of a run's growth between its checkpoints.
 pub const DEFAULT_CHECKPOINT_SECONDS: f64 = 30.0;
 
-/// Key of the aggregate file's `stats` that records where a resumed run continued (its
-/// `wall_time_s` covers only the growth after that event).
-pub const RESUMED_KEY: &str = "resumed_from_event";
-
 /// What happened to one run.
 pub struct Grown {
     /// The aggregate file.
@@ -205,24 +200,6 @@ pub struct Grown {
     /// The event (projectile index) the run continued from, if it was resumed from a
     /// checkpoint (now or, for a reused file, when it was grown).
     pub resumed_from: Option<u64>,
-}
-
-/// Writes a checkpoint at a check when `interval` has passed since the last one.
-struct TimedCheckpoints {
-    path: PathBuf,
-    params: GrowthParams,
-    interval: Duration,
-    last: Instant,
-}
-
-impl CheckpointSink for TimedCheckpoints {
-    fn save(&mut self, state: &SequentialState) -> Result<(), FileError> {
-        if self.last.elapsed() >= self.interval {
-            write_checkpoint(&self.path, &self.params, state)?;
-            self.last = Instant::now();
-        }
-        Ok(())
-    }
 }
 
 /// Removes the temporary files that an invocation killed while writing left in `folder`
@@ -257,37 +234,29 @@ pub fn remove_stale_temporaries(experiments: &[Experiment], folder: &Path) -> an
     Ok(())
 }
 
-/// Why a checkpoint cannot be used, without `dustagg grow`'s advice about `--resume`.
-fn reason(error: &FileError) -> String {
-    match error {
-        FileError::Invalid { reason, .. } => reason
-            .split("; delete it")
-            .next()
-            .unwrap_or(reason)
-            .to_string(),
-        other => other.to_string(),
-    }
-}
-
-/// The state to continue `params` from: the checkpoint at `checkpoint` if it holds this run.
-/// Any other checkpoint is reported through `warn` and ignored (it is replaced as the run
-/// goes on).
-fn resume_state(
+/// The run `params` continued from the checkpoint at `checkpoint`, if that holds this run and
+/// can be resumed. Any other checkpoint is reported through `warn` and ignored (it is replaced
+/// as the run goes on).
+fn resume_growth(
     checkpoint: &Path,
     params: &GrowthParams,
     stem: &str,
     warn: &dyn Fn(String),
-) -> Option<SequentialState> {
+) -> Option<Growth> {
     if !checkpoint.exists() {
         return None;
     }
     let why = match read_checkpoint(checkpoint) {
-        Ok((saved, state)) if saved == *params => return Some(state),
-        Ok((saved, _)) => format!(
+        Ok(saved) if saved.params() == params => match Growth::resume(saved) {
+            Ok(growth) => return Some(growth),
+            Err(error) => error.to_string(),
+        },
+        Ok(saved) => format!(
             "it belongs to another run ({})",
-            serde_json::to_string(&saved).unwrap_or_default()
+            serde_json::to_string(saved.params()).unwrap_or_default()
         ),
-        Err(error) => reason(&error),
+        Err(FileError::Invalid { reason, .. }) => reason,
+        Err(other) => other.to_string(),
     };
     warn(format!(
         "warning: cannot resume {stem} from {}: {why}; growing {stem} afresh",
@@ -314,10 +283,9 @@ pub fn grow_or_reuse(
         .with_context(|| format!("parameters of {}", experiment.stem()))?;
     let path = folder.join(format!("{}.npz", experiment.stem()));
     let checkpoint = checkpoint_path(&path);
-    let wanted = serde_json::to_value(params)?;
     if path.exists() {
         match read_npz(&path) {
-            Ok(existing) if existing.metadata.parameters == wanted => {
+            Ok(existing) if existing.metadata.holds_run(&params) => {
                 // Left by an invocation stopped between writing the file and removing it.
                 if checkpoint.exists() {
                     std::fs::remove_file(&checkpoint)
@@ -328,7 +296,7 @@ pub fn grow_or_reuse(
                     path,
                     reused: true,
                     wall_time_s: existing.metadata.wall_time_s.unwrap_or(0.0),
-                    resumed_from: existing.metadata.stats[RESUMED_KEY].as_u64(),
+                    resumed_from: existing.metadata.resumed_from_event,
                 });
             }
             _ if !force => bail!(
@@ -339,53 +307,33 @@ pub fn grow_or_reuse(
         }
     }
     let stem = experiment.stem();
-    let mut resume = resume_state(&checkpoint, &params, &stem, say);
-    let mut resumed_from = resume.as_ref().map(|s| s.next_event);
-    if let Some(event) = resumed_from {
-        say(format!(
-            "  resuming {stem} from {} at projectile {event} of {}",
-            checkpoint.display(),
-            experiment.projectiles
-        ));
-    }
-    let every = (experiment.projectiles / CHECKS_PER_RUN).max(1);
-    let started = Instant::now();
-    let mut sink = TimedCheckpoints {
-        path: checkpoint.clone(),
-        params,
-        interval: Duration::from_secs_f64(checkpoint_seconds),
-        last: started,
-    };
-    let grown = loop {
-        match grow_hierarchical(&params, resume.take(), progress, Some((&mut sink, every))) {
-            // A checkpoint that reads but cannot be restored (positions that overlap):
-            // the growth refused it before doing any work.
-            Err(error @ FileError::Invalid { .. }) if resumed_from.is_some() => {
-                say(format!(
-                    "warning: cannot resume {stem} from {}: {}; growing {stem} afresh",
-                    checkpoint.display(),
-                    reason(&error)
-                ));
-                resumed_from = None;
-            }
-            other => break other,
+    let mut growth = match resume_growth(&checkpoint, &params, &stem, say) {
+        Some(growth) => {
+            say(format!(
+                "  resuming {stem} from {} at projectile {} of {}",
+                checkpoint.display(),
+                growth.next_event(),
+                experiment.projectiles
+            ));
+            growth
         }
+        None => Growth::start(&params).with_context(|| format!("growing {stem}"))?,
     };
-    let (aggregate, stats) = grown.with_context(|| format!("growing {stem}"))?;
-    let wall_time_s = started.elapsed().as_secs_f64();
-    let mut metadata = Metadata::new("hierarchical", aggregate.len() as u64);
-    metadata.seed = Some(params.seed);
-    metadata.parameters = wanted;
-    metadata.wall_time_s = Some(wall_time_s);
-    metadata.stats = serde_json::to_value(stats)?;
-    if let (Some(event), Some(map)) = (resumed_from, metadata.stats.as_object_mut()) {
-        map.insert(RESUMED_KEY.to_string(), event.into());
+    // The bar counts every run's monomers: those placed before this invocation count too.
+    progress.advance(growth.work_done());
+    let every = (experiment.projectiles / CHECKS_PER_RUN).max(1);
+    let interval = Duration::from_secs_f64(checkpoint_seconds);
+    let mut last = Instant::now();
+    while growth.advance(every, progress) != Advanced::Finished {
+        if last.elapsed() >= interval {
+            write_checkpoint(&checkpoint, &growth.snapshot())
+                .with_context(|| format!("writing {}", checkpoint.display()))?;
+            last = Instant::now();
+        }
     }
-    metadata.event_meaning = "event k added projectile k (event 0 is the initial target); a prefix of the file is the target at that stage".to_string();
-    let file = AggregateFile {
-        aggregate,
-        metadata,
-    };
+    let grown = growth.finish().with_context(|| format!("growing {stem}"))?;
+    let (wall_time_s, resumed_from) = (grown.wall_time_s, grown.resumed_from_event);
+    let file = AggregateFile::from(grown);
     write_npz(&path, &file, Overwrite::Allow)
         .with_context(|| format!("writing {}", path.display()))?;
     if checkpoint.exists() {
@@ -417,21 +365,12 @@ mod tests {
         }
     }
 
-    /// Writes the first checkpoint it is given, then stops the run, as a kill right after a
-    /// checkpoint would.
-    struct StopAfterFirst {
-        path: PathBuf,
-        params: GrowthParams,
-    }
-
-    impl CheckpointSink for StopAfterFirst {
-        fn save(&mut self, state: &SequentialState) -> Result<(), FileError> {
-            write_checkpoint(&self.path, &self.params, state)?;
-            Err(FileError::Io {
-                path: self.path.clone(),
-                source: std::io::Error::other("stopped by the test"),
-            })
-        }
+    /// Runs `params` for `every` events and writes its checkpoint to `path`, as a run killed
+    /// right after its first checkpoint leaves it.
+    fn stopped_after_first_checkpoint(params: &GrowthParams, every: u64, path: &Path) {
+        let mut growth = Growth::start(params).unwrap();
+        assert_eq!(growth.advance(every, &NoProgress), Advanced::Paused);
+        write_checkpoint(path, &growth.snapshot()).unwrap();
     }
 
     /// Grows `e` in a fresh folder, uninterrupted, with checkpoints at every check.
@@ -456,12 +395,7 @@ mod tests {
         assert!(bits(a) == bits(b), "{what}: positions differ");
         assert_eq!(a.aggregate.events(), b.aggregate.events(), "{what}: events");
         assert_eq!(a.metadata.parameters, b.metadata.parameters, "{what}");
-        let stats = |f: &AggregateFile| {
-            let mut s = f.metadata.stats.clone();
-            s.as_object_mut().unwrap().remove(RESUMED_KEY);
-            s
-        };
-        assert_eq!(stats(a), stats(b), "{what}: statistics");
+        assert_eq!(a.metadata.stats, b.metadata.stats, "{what}: statistics");
     }
 
     #[test]
@@ -479,14 +413,8 @@ mod tests {
             let dir = tempfile::tempdir().unwrap();
             let path = dir.path().join(format!("{what}.npz"));
             let checkpoint = checkpoint_path(&path);
-            let params = e.params();
-            let mut stop = StopAfterFirst {
-                path: checkpoint.clone(),
-                params,
-            };
             let every = (e.projectiles / 3).max(1);
-            let stopped = grow_hierarchical(&params, None, &NoProgress, Some((&mut stop, every)));
-            assert!(stopped.is_err(), "{what}: the test sink stops the run");
+            stopped_after_first_checkpoint(&e.params(), every, &checkpoint);
             assert!(checkpoint.exists() && !path.exists(), "{what}");
 
             let lines = RefCell::new(Vec::new());
@@ -508,7 +436,7 @@ mod tests {
             );
             let resumed = read_npz(&path).unwrap();
             assert_same_aggregate(&whole, &resumed, &what);
-            assert_eq!(resumed.metadata.stats[RESUMED_KEY].as_u64(), Some(from));
+            assert_eq!(resumed.metadata.resumed_from_event, Some(from));
 
             // Reused afterwards, and still known as resumed.
             let again = grow_or_reuse(&e, dir.path(), false, 0.0, &NoProgress, &say).unwrap();
@@ -527,11 +455,7 @@ mod tests {
 
         // A checkpoint of the same run at another scale (more projectiles).
         let other = experiment(Column::Cca, 4, 240).params();
-        let mut stop = StopAfterFirst {
-            path: checkpoint.clone(),
-            params: other,
-        };
-        assert!(grow_hierarchical(&other, None, &NoProgress, Some((&mut stop, 50))).is_err());
+        stopped_after_first_checkpoint(&other, 50, &checkpoint);
         let damaged = dir.path().join("damaged.npz.checkpoint");
         std::fs::write(&damaged, b"not a checkpoint").unwrap();
 

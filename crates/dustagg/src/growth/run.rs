@@ -80,7 +80,7 @@ impl Checkpoint {
 }
 
 enum Engine {
-    Sequential(SequentialGrowth),
+    Sequential(Box<SequentialGrowth>),
     Cca(CcaGrowth),
 }
 
@@ -106,7 +106,7 @@ impl Growth {
                 params.brownian_walk(),
             )),
             GrowthMode::Pca | GrowthMode::Hierarchical => {
-                Engine::Sequential(SequentialGrowth::start(sequential_run(params)))
+                Engine::Sequential(Box::new(SequentialGrowth::start(sequential_run(params))))
             }
         };
         Ok(Self {
@@ -148,7 +148,10 @@ impl Growth {
                     stats,
                     bookkeeping,
                 };
-                Engine::Sequential(SequentialGrowth::restore(sequential_run(&params), state)?)
+                Engine::Sequential(Box::new(SequentialGrowth::restore(
+                    sequential_run(&params),
+                    state,
+                )?))
             }
             (mode, _) => {
                 return Err(GrowthError::BadCheckpoint {
@@ -183,6 +186,23 @@ impl Growth {
         match &self.engine {
             Engine::Sequential(run) => run.total_events(),
             Engine::Cca(run) => run.total_events(),
+        }
+    }
+
+    /// The work of the whole run in the units of [`Progress`]: monomers for PCA and
+    /// hierarchical growth, collisions for CCA.
+    pub fn total_work(&self) -> u64 {
+        match &self.engine {
+            Engine::Sequential(run) => run.total_work(),
+            Engine::Cca(run) => run.total_events(),
+        }
+    }
+
+    /// The work done so far, in the units of [`Progress`].
+    pub fn work_done(&self) -> u64 {
+        match &self.engine {
+            Engine::Sequential(run) => run.work_done(),
+            Engine::Cca(run) => run.next_event(),
         }
     }
 
@@ -245,7 +265,7 @@ impl Growth {
         }
         let started = Instant::now();
         let (aggregate, stats) = match self.engine {
-            Engine::Sequential(run) => run.finish(),
+            Engine::Sequential(run) => (*run).finish(),
             Engine::Cca(run) => run.finish(),
         };
         Ok(Grown {

@@ -1,6 +1,6 @@
 //! Runs that keep a snapshot every so many events, for the resume tests.
 
-use dustagg::growth::{Advanced, Checkpoint, Growth, GrowthParams, Grown, NoProgress};
+use dustagg::growth::{Advanced, Checkpoint, Grown, Growth, GrowthParams, NoProgress};
 
 /// Grows `params` in steps of `every` events, snapshotting after each step but the last;
 /// returns the finished run and the snapshots.
