@@ -12,10 +12,10 @@
 //! parallel; the result does not depend on the thread count, nor on where a run is paused,
 //! snapshotted or resumed, since the positions and the next event are the whole state.
 
-use super::progress::Progress;
+use super::progress::{Advanced, GrowthStats, Progress};
 use super::steps::{drag_body, BrownianSteps};
 use super::trials::first_success;
-use super::{Advanced, GrowthError, GrowthStats};
+use super::GrowthError;
 use crate::aggregate::{center_of_mass, max_center_distance, Aggregate};
 use crate::grid::SpatialGrid;
 use crate::math::{launch_offset, random_rotation, random_unit_vector, Point, CONTACT_DISTANCE};

@@ -14,7 +14,7 @@
 //! |---|---|
 //! | `params` | [`GrowthParams`], their validation, [`GrowthMode`], [`Stop`] |
 //! | `steps` | Brownian step lengths: fixed, or from the gas ([`GasDrag`]) |
-//! | `progress`, `trials` | [`Progress`] and stopping; parallel first-success search |
+//! | `progress`, `trials` | [`Progress`], stopping, [`GrowthStats`]; first-success search |
 //! | `body`, `target` | [`Projectile`] and [`ProjectileSource`]; the growing target |
 //! | [`brownian`] | Brownian walks onto a fixed or a spinning target |
 //! | `cca`, `sequential` | the two engines: CCA levels; one projectile per event |
@@ -38,18 +38,7 @@ pub use hierarchical::{sample_projectiles, FreshProjectiles, ProjectilePool};
 pub use params::{
     GrowthError, GrowthMode, GrowthParams, ProjectileKind, Stop, TrajectoryKind, MAX_MONOMERS,
 };
-pub use progress::{NoProgress, Progress, StopFlag};
-pub use run::{grow, grow_with, Advanced, Checkpoint, Grown, Growth};
+pub use progress::{Advanced, GrowthStats, NoProgress, Progress, StopFlag};
+pub use run::{grow, grow_with, Checkpoint, Grown, Growth};
 pub use steps::{drag_body, BrownianSteps, BrownianWalk, DragBody, GasDrag};
 pub use target::TargetBookkeeping;
-
-use serde::{Deserialize, Serialize};
-
-/// What a growth run did besides producing the aggregate.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub struct GrowthStats {
-    /// Collisions that stuck.
-    pub collisions: u64,
-    /// Trajectories drawn, misses included (Brownian runs: straight steps of the walks).
-    pub trajectories: u64,
-}

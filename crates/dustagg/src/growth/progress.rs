@@ -1,5 +1,7 @@
-//! [`Progress`]: how a run reports what it has done and how a caller asks it to stop.
+//! What a run has done and how it is told to stop: [`GrowthStats`], [`Advanced`] (how a call
+//! of [`super::Growth::advance`] ended) and [`Progress`] (reports, and requests to stop).
 
+use serde::{Deserialize, Serialize};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 
@@ -50,4 +52,24 @@ impl Progress for StopFlag {
     fn stop_requested(&self) -> bool {
         self.is_raised()
     }
+}
+
+/// What a growth run did besides producing the aggregate.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct GrowthStats {
+    /// Collisions that stuck.
+    pub collisions: u64,
+    /// Trajectories drawn, misses included (Brownian runs: straight steps of the walks).
+    pub trajectories: u64,
+}
+
+/// How a [`super::Growth::advance`] call ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Advanced {
+    /// The run has run its last event; [`super::Growth::finish`] gives the aggregate.
+    Finished,
+    /// The asked-for number of events ran; the run can go on.
+    Paused,
+    /// [`Progress::stop_requested`] asked the run to stop; it stands at an event boundary.
+    Stopped,
 }

@@ -12,24 +12,13 @@
 
 use super::cca::CcaGrowth;
 use super::hierarchical::sequential_run;
-use super::progress::{NoProgress, Progress};
+use super::progress::{Advanced, GrowthStats, NoProgress, Progress};
 use super::sequential::{SequentialGrowth, SequentialState};
 use super::target::TargetBookkeeping;
-use super::{GrowthError, GrowthMode, GrowthParams, GrowthStats};
+use super::{GrowthError, GrowthMode, GrowthParams};
 use crate::aggregate::Aggregate;
 use crate::math::Point;
 use std::time::{Duration, Instant};
-
-/// How an [`Growth::advance`] call ended.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Advanced {
-    /// The run has run its last event; [`Growth::finish`] gives the aggregate.
-    Finished,
-    /// The asked-for number of events ran; the run can go on.
-    Paused,
-    /// [`Progress::stop_requested`] asked the run to stop; it stands at an event boundary.
-    Stopped,
-}
 
 /// A finished run: the aggregate, what made it, and what it cost.
 #[derive(Clone, Debug, PartialEq)]

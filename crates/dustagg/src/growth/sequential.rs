@@ -12,11 +12,11 @@
 //! target the arrivals of a batch almost never interfere, so batches run on all cores.
 
 use super::body::{Projectile, ProjectileSource};
-use super::progress::Progress;
+use super::progress::{Advanced, GrowthStats, Progress};
 use super::steps::{drag_body, BrownianSteps, DragBody};
 use super::target::{GrowingTarget, TargetBookkeeping};
 use super::trials::first_success;
-use super::{Advanced, GrowthError, GrowthStats, Stop};
+use super::{GrowthError, Stop};
 use crate::aggregate::Aggregate;
 use crate::grid::SpatialGrid;
 use crate::math::{
