@@ -213,11 +213,11 @@ fn bad_hierarchical_input_is_refused() {
                 "--n",
                 "128",
                 "--checkpoint-every",
-                "5",
+                "0",
                 "-o",
                 "x.npz",
             ],
-            "checkpoint",
+            "checkpoint_every = 0",
         ),
         (vec!["analyze", "missing.npz"], "missing.npz"),
         (vec!["analyze", "x.npz", "--bin-width", "-1"], "--bin-width"),
@@ -319,7 +319,7 @@ fn a_run_killed_with_sigkill_resumes_to_the_same_aggregate() {
         "the checkpoint is removed once the run is complete"
     );
 
-    // The aggregate members are byte-identical; meta.json differs only in its timing fields.
+    // The aggregate members are byte-identical.
     let member = |file: &str, name: &str| {
         let mut archive = zip::ZipArchive::new(std::fs::File::open(d.join(file)).unwrap()).unwrap();
         let mut bytes = Vec::new();
@@ -332,15 +332,21 @@ fn a_run_killed_with_sigkill_resumes_to_the_same_aggregate() {
             "{name} differs after resume"
         );
     }
+    // meta.json differs in its timing fields and in recording where the run was resumed.
     let meta = |file: &str| {
         let mut meta: serde_json::Value =
             serde_json::from_slice(&member(file, "meta.json")).unwrap();
-        for key in ["wall_time_s", "created_unix_s"] {
+        let resumed = meta["resumed_from_event"].as_u64();
+        for key in ["wall_time_s", "created_unix_s", "resumed_from_event"] {
             meta.as_object_mut().unwrap().remove(key);
         }
-        meta
+        (meta, resumed)
     };
-    assert_eq!(meta("whole.npz"), meta("killed.npz"));
+    let (whole_meta, whole_resumed) = meta("whole.npz");
+    let (killed_meta, killed_resumed) = meta("killed.npz");
+    assert_eq!(whole_meta, killed_meta);
+    assert_eq!(whole_resumed, None);
+    assert!(killed_resumed.is_some_and(|event| event > 0));
 }
 
 #[test]

@@ -155,7 +155,7 @@ pub enum GrowthError {
     },
     // --- Brownian trajectories (growth::brownian) ---
     /// Brownian trajectories without a step length.
-    #[error("brownian trajectories need a step length: give mean_free_path = L in r0, or the gas (gas_density_g_cm3 and temperature_k)")]
+    #[error("brownian trajectories need the mean free path: give mean_free_path = L in r0, or the gas (gas_density_g_cm3 and temperature_k)")]
     NoMeanFreePath,
     /// Both a fixed step length and a gas to derive it from.
     #[error("mean_free_path and the gas (gas_density_g_cm3, temperature_k) both set the step length; give one of them")]
