@@ -4,12 +4,11 @@
 use anyhow::{bail, Context};
 use clap::Args;
 use dustagg::analysis::{
-    fractal_dimension_blocks, halving_stages, mean_cumulative_profile, structure_report,
-    toothing_radius, transition_at_stages, CrossSectionOptions, FractalMethod, Geometry,
-    ProfileBins, ReportOptions, TransitionOptions,
+    halving_stages, projectile_measures, regenerate_projectiles, structure_report,
+    transition_at_stages, CrossSectionOptions, FractalMethod, ProfileBins, ReportOptions,
+    TransitionOptions,
 };
-use dustagg::growth::projectile::{FreshProjectiles, ProjectileSource};
-use dustagg::growth::{GrowthMode, GrowthParams, ProjectileKind};
+use dustagg::growth::{GrowthParams, ProjectileKind};
 use dustagg::io::{check_destination, read_aggregate, write_atomically, Overwrite};
 use serde_json::json;
 use std::io::Write;
@@ -73,7 +72,9 @@ pub fn run(args: AnalyzeArgs) -> anyhow::Result<()> {
     let a = &file.aggregate;
     let params: Option<GrowthParams> =
         serde_json::from_value(file.metadata.parameters.clone()).ok();
-    let fractal = fractal_method(params.as_ref());
+    let fractal = params
+        .as_ref()
+        .map_or_else(FractalMethod::default, |p| FractalMethod::for_mode(p.mode));
     let options = ReportOptions {
         bins,
         fractal,
@@ -109,21 +110,23 @@ pub fn run(args: AnalyzeArgs) -> anyhow::Result<()> {
 
     // Hierarchical files: regenerate a sample of the run's own projectiles (exactly, from the
     // seed) for the projectile filling factor and the toothing radius (ch2-tooth).
-    if let Some(p) = &params {
-        if let Some(measures) =
-            projectile_measures(p, report.phi_core, args.tooth_samples).with_context(context)?
-        {
-            json["phi_p"] = json!(measures.phi_p);
-            json["projectile_kind"] = json!(measures.kind.name());
-            json["projectile_r_out"] = json!(measures.r_out);
-            if !measures.df_each.is_empty() {
-                let n = measures.df_each.len() as f64;
-                json["projectile_df_blocks"] = json!(measures.df_each.iter().sum::<f64>() / n);
-            }
-            if let Some(tooth) = measures.tooth {
-                json["r_tooth"] = json!(tooth.r_tooth);
-                json["r_tooth_over_r_out"] = json!(tooth.r_tooth_over_r_out);
-            }
+    if let Some(sample) = params
+        .as_ref()
+        .and_then(|p| regenerate_projectiles(p, args.tooth_samples))
+    {
+        let cca = sample.kind == ProjectileKind::Cca;
+        let measures =
+            projectile_measures(&sample.members, cca, report.phi_core).with_context(context)?;
+        json["phi_p"] = json!(measures.phi_p);
+        json["projectile_kind"] = json!(sample.kind.name());
+        json["projectile_r_out"] = json!(measures.r_out);
+        if !measures.df_each.is_empty() {
+            let n = measures.df_each.len() as f64;
+            json["projectile_df_blocks"] = json!(measures.df_each.iter().sum::<f64>() / n);
+        }
+        if let Some(tooth) = measures.tooth {
+            json["r_tooth"] = json!(tooth.r_tooth);
+            json["r_tooth_over_r_out"] = json!(tooth.r_tooth_over_r_out);
         }
     }
 
@@ -177,87 +180,4 @@ pub fn run(args: AnalyzeArgs) -> anyhow::Result<()> {
         }
     }
     Ok(())
-}
-
-/// How the fractal dimension of a file is fitted: sub-cluster blocks for CCA files, the growth
-/// history (32 stages per octave, outer half of the mass) for everything else.
-pub fn fractal_method(params: Option<&GrowthParams>) -> FractalMethod {
-    match params.map(|p| p.mode) {
-        Some(GrowthMode::Cca) => FractalMethod::Blocks {
-            min_block_size: CCA_MIN_BLOCK,
-        },
-        _ => FractalMethod::Stages {
-            stages_per_octave: 32,
-        },
-    }
-}
-
-/// Smallest sub-cluster block of CCA fractal-dimension fits (monomers).
-pub const CCA_MIN_BLOCK: usize = 16;
-
-/// What a sample of a hierarchical run's own projectiles says (`ch2-tooth`).
-#[derive(Clone, Debug)]
-pub struct ProjectileMeasures {
-    /// How the projectiles were built.
-    pub kind: ProjectileKind,
-    /// Mean projectile filling factor `phi_p` (eq. `ff` of each projectile, averaged).
-    pub phi_p: f64,
-    /// Mean projectile outer radius [r0].
-    pub r_out: f64,
-    /// Filling factor `phi_out` of each regenerated projectile (for the spread of `phi_p`).
-    pub phi_each: Vec<f64>,
-    /// CCA projectiles of at least 64 monomers: the fractal dimension of each regenerated
-    /// projectile over its sub-cluster blocks of >= 16 monomers (as for CCA files; `ch2-tooth`
-    /// quotes Df ~ 2.0 without rotation and ~ 1.5 with). Empty otherwise.
-    pub df_each: Vec<f64>,
-    /// Toothing radius for the aggregate's core filling factor, if it is defined.
-    pub tooth: Option<dustagg::analysis::Toothing>,
-}
-
-/// Regenerates `samples` of a hierarchical run's projectiles exactly from its seed (built with
-/// rotation when the run's were) and measures their filling factor, mean cumulative profile and
-/// the toothing radius for `phi_core`. `None` for other runs, monomer projectiles or no samples.
-pub fn projectile_measures(
-    params: &GrowthParams,
-    phi_core: f64,
-    samples: usize,
-) -> Result<Option<ProjectileMeasures>, dustagg::analysis::AnalysisError> {
-    let GrowthParams {
-        mode: GrowthMode::Hierarchical,
-        projectile: Some(kind),
-        ..
-    } = *params
-    else {
-        return Ok(None);
-    };
-    let size = params.projectile_size.unwrap_or(1) as usize;
-    if size <= 1 || samples == 0 {
-        return Ok(None);
-    }
-    let source = FreshProjectiles::new(kind, size, params.seed)
-        .with_rotation(params.projectile_rotation == Some(true));
-    let sample: Vec<Vec<dustagg::math::Point>> = (0..samples as u64)
-        .map(|i| source.projectile(i).members)
-        .collect();
-    let phi_each = sample
-        .iter()
-        .map(|p| Geometry::of(p).map(|g| g.filling_factor_outer()))
-        .collect::<Result<Vec<_>, _>>()?;
-    let profile = mean_cumulative_profile(&sample, 0.25)?;
-    let df_each = if kind == ProjectileKind::Cca && size >= 4 * CCA_MIN_BLOCK {
-        sample
-            .iter()
-            .map(|p| fractal_dimension_blocks(p, CCA_MIN_BLOCK).map(|fit| fit.df))
-            .collect::<Result<Vec<_>, _>>()?
-    } else {
-        Vec::new()
-    };
-    Ok(Some(ProjectileMeasures {
-        kind,
-        phi_p: profile.mean_filling_factor,
-        r_out: profile.mean_outer_radius,
-        phi_each,
-        df_each,
-        tooth: toothing_radius(phi_core, &profile).ok(),
-    }))
 }

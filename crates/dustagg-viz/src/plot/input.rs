@@ -6,6 +6,7 @@
 //! ignored.
 
 use crate::VizError;
+use dustagg::analysis::StructureReport;
 use serde::Deserialize;
 
 /// One shell of a density profile, as in the report.
@@ -50,6 +51,33 @@ pub fn parse_report(name: &str, text: &str) -> Result<Report, VizError> {
             "{name}: not a structure report (dustagg analyze --json): {e}"
         ))
     })?;
+    with_profile(name, report)
+}
+
+/// The fields the plots use of a report in memory (the same numbers [`parse_report`] reads
+/// from its JSON); `name` names it in errors.
+pub fn report_of(name: &str, report: &StructureReport) -> Result<Report, VizError> {
+    with_profile(
+        name,
+        Report {
+            n: report.n,
+            r_out: report.r_out,
+            df: report.df,
+            df_err: report.df_err,
+            phi0: report.phi0,
+            r_tr_onset: report.r_tr_onset,
+            r_tr_over_r_out: report.r_tr_over_r_out,
+            profile: report
+                .profile
+                .iter()
+                .map(|p| ProfilePoint { r: p.r, phi: p.phi })
+                .collect(),
+        },
+    )
+}
+
+/// `report`, unless its density profile is empty.
+fn with_profile(name: &str, report: Report) -> Result<Report, VizError> {
     if report.profile.is_empty() {
         return Err(VizError::InvalidInput(format!(
             "{name}: the report has an empty density profile"
@@ -195,5 +223,32 @@ mod tests {
         assert_eq!(r.n, 3);
         assert_eq!(r.df, None);
         assert!(parse_report("b.json", "{").is_err());
+    }
+
+    #[test]
+    fn a_report_in_memory_gives_what_its_json_gives() {
+        use dustagg::analysis::{structure_report, ReportOptions};
+        use dustagg::math::Point;
+        let positions = [
+            Point::ZERO,
+            Point::new(2.0, 0.0, 0.0),
+            Point::new(0.0, 2.0, 0.0),
+        ];
+        let report = structure_report(&positions, &[0, 1, 2], &ReportOptions::default()).unwrap();
+        let text = serde_json::to_string(&report).unwrap();
+        let (ours, parsed) = (
+            report_of("a", &report).unwrap(),
+            parse_report("a", &text).unwrap(),
+        );
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(1.0);
+        assert_eq!(ours.n, parsed.n);
+        assert!(close(ours.r_out, parsed.r_out));
+        assert_eq!(ours.profile.len(), parsed.profile.len());
+        for (a, b) in ours.profile.iter().zip(&parsed.profile) {
+            assert!(close(a.r, b.r) && close(a.phi, b.phi), "{a:?} {b:?}");
+        }
+        let mut empty = report;
+        empty.profile.clear();
+        assert!(report_of("e", &empty).is_err());
     }
 }

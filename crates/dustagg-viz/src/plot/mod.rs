@@ -8,15 +8,20 @@
 //! - [`FillingPlot`]: filling factor of aggregates (solid) and projectiles (dashed) versus
 //!   projectile mass (Fig. `ff-vs-np`);
 //! - [`ToothPlot`]: `phi / phi_p` against `phi_p` with the `0.15` line and the zeta fit, and the
-//!   toothing radius (Fig. `tooth`).
+//!   toothing radius (Fig. `tooth`);
+//! - [`LinePlot`]: panels of lines on log-x axes, for the disk-model curves (Figs. `mdot`,
+//!   `rel-vel`).
 //!
 //! Inputs are parsed by [`input`]: `StructureReport` JSON (what `dustagg analyze --json`
-//! writes) for the profile and transition plots, small CSV tables for the other two.
+//! writes, or the report itself, [`input::report_of`]) for the profile and transition plots,
+//! small CSV tables for the filling and toothing plots.
 
 pub mod input;
+mod lines;
 mod profiles;
 mod tables;
 
+pub use lines::{Curve, LinePanel, LinePlot};
 pub use profiles::{ProfilePlot, ProfileSeries, TransitionPlot};
 pub use tables::{FillingPlot, FillingSeries, ToothPlot, ToothSeries};
 

@@ -1,6 +1,8 @@
 //! Structure analysis of dust aggregates, as in the paper's `ch2-results` and `ch2-discussion`.
 //!
-//! Every function here works on plain slices, so it does not depend on the growth engine:
+//! Every function here works on plain slices, so it does not depend on the growth engine (the
+//! one exception, [`regenerate_projectiles`], rebuilds a hierarchical run's projectiles from its
+//! parameters for [`projectile_measures`]):
 //!
 //! - positions are `&[Point]`: monomer centres of unit-radius spheres, lengths in units of the
 //!   monomer radius `r0` (two touching monomers are exactly 2 apart);
@@ -17,6 +19,7 @@
 //! | [`fractal`] | fractal dimension and prefactor from the growth history or CCA blocks | eq. `Df` |
 //! | [`transition`] | transition layer `r_tr/r_out`, `V_tr/V` | eqs. `transition-V`, `transition-Vrat` |
 //! | [`tooth`] | projectile cumulative profile `N_p(r)`, toothing radius, the zeta fit | `ch2-tooth`, eq. `phi-fit` |
+//! | [`projectiles`] | a hierarchical run's own projectiles: `phi_p`, toothing radius, block `D_f` | `ch2-tooth` |
 //! | [`cross_section`] | orientation-averaged projected area with its error | the `sigma` of eq. `tau-f` |
 //! | [`report`] | [`StructureReport`]: everything above for one aggregate, serialisable | `dustagg analyze` |
 //!
@@ -28,6 +31,7 @@ pub mod filling;
 pub mod fit;
 pub mod fractal;
 pub mod profile;
+pub mod projectiles;
 pub mod report;
 pub mod tooth;
 pub mod transition;
@@ -43,6 +47,10 @@ pub use profile::{
     core_filling_factor, density_profile, density_profile_about, enclosed_monomers,
     filling_factor_within, sphere_ball_intersection_volume, DensityProfile, ProfileBins, ShellBin,
     MONOMER_VOLUME,
+};
+pub use projectiles::{
+    projectile_measures, regenerate_projectiles, ProjectileMeasures, RegeneratedProjectiles,
+    CCA_MIN_BLOCK,
 };
 pub use report::{structure_report, FractalMethod, ProfilePoint, ReportOptions, StructureReport};
 pub use tooth::{

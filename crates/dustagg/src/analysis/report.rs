@@ -8,8 +8,10 @@ use super::fractal::{
     fractal_dimension_blocks, fractal_dimension_stages, growth_stages, FractalFit,
 };
 use super::profile::{core_filling_factor, density_profile_about, ProfileBins};
+use super::projectiles::CCA_MIN_BLOCK;
 use super::transition::{transition_of_profile, TransitionOptions};
 use super::AnalysisError;
+use crate::growth::GrowthMode;
 use crate::math::Point;
 
 /// How the fractal dimension is measured.
@@ -30,6 +32,30 @@ pub enum FractalMethod {
     Skip,
 }
 
+impl FractalMethod {
+    /// How the fractal dimension of a run of `mode` is fitted: over the sub-cluster blocks of
+    /// at least [`CCA_MIN_BLOCK`] monomers for CCA aggregates, over the growth history
+    /// ([`FractalMethod::default`]) for everything else.
+    pub fn for_mode(mode: GrowthMode) -> Self {
+        match mode {
+            GrowthMode::Cca => FractalMethod::Blocks {
+                min_block_size: CCA_MIN_BLOCK,
+            },
+            GrowthMode::Pca | GrowthMode::Hierarchical => FractalMethod::default(),
+        }
+    }
+}
+
+impl Default for FractalMethod {
+    /// The growth history, 32 stages per octave: for aggregates of unknown origin and every
+    /// mode but CCA.
+    fn default() -> Self {
+        FractalMethod::Stages {
+            stages_per_octave: 32,
+        }
+    }
+}
+
 /// Parameters of [`structure_report`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ReportOptions {
@@ -47,9 +73,7 @@ impl Default for ReportOptions {
     fn default() -> Self {
         Self {
             bins: ProfileBins::Absolute(1.0),
-            fractal: FractalMethod::Stages {
-                stages_per_octave: 32,
-            },
+            fractal: FractalMethod::default(),
             transition: TransitionOptions::default(),
             cross_section: Some(CrossSectionOptions::default()),
         }
@@ -57,7 +81,7 @@ impl Default for ReportOptions {
 }
 
 /// One shell of the profile in the report.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ProfilePoint {
     /// Mid radius of the shell, in `r0`.
     pub r: f64,
@@ -68,7 +92,7 @@ pub struct ProfilePoint {
 }
 
 /// Structure of one aggregate. Lengths in `r0`, areas in `r0^2`.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct StructureReport {
     /// Number of monomers.
     pub n: usize,

@@ -1,16 +1,18 @@
-//! `report.md`, `summary.json` and the claims table on stdout.
+//! `report.md` (the claims table with its verdict rule and readings, Table `agg-mass` beside
+//! our runs, the zeta fit of eq. `phi-fit`, every figure) and `summary.json` (the same numbers
+//! for programs).
 
-use super::claims::{sig, Claim};
-use super::experiments::{Column, INTERPOLATED_CCA_128};
-use super::figures::FIGURES;
-use super::{Results, Written};
+use crate::claims::{sig, Claim, Verdict};
+use crate::experiments::{Column, INTERPOLATED_CCA_128, SEED};
+use crate::figures::FIGURES;
+use crate::results::{Results, Written};
+use crate::PaperError;
 use serde_json::json;
 use std::fmt::Write as _;
-use std::io::Write as _;
 use std::path::Path;
 
 /// How the report was made.
-pub struct Context<'a> {
+pub(crate) struct Context<'a> {
     /// Scale in words.
     pub scale: &'a str,
     /// Divisor of the final masses.
@@ -31,13 +33,13 @@ fn md(text: &str) -> String {
 }
 
 /// Writes `report.md` and `summary.json` into `folder`.
-pub fn write(
+pub(crate) fn write(
     results: &Results,
     claims: &[Claim],
     context: &Context,
     folder: &Path,
     out: &mut Written,
-) -> anyhow::Result<()> {
+) -> Result<(), PaperError> {
     let mut r = String::new();
     writeln!(
         r,
@@ -49,7 +51,7 @@ pub fn write(
          Wall time {:.1} s ({} runs reused from the cache).\n",
         env!("CARGO_PKG_VERSION"),
         context.scale,
-        super::experiments::SEED,
+        SEED,
         context.wall_time_s,
         context.reused
     )?;
@@ -96,7 +98,10 @@ pub fn write(
             md(&c.difference)
         )?;
     }
-    let agree = claims.iter().filter(|c| c.verdict == "agrees").count();
+    let agree = claims
+        .iter()
+        .filter(|c| c.verdict == Verdict::Agrees)
+        .count();
     writeln!(
         r,
         "\n{agree} of {} claims agree; the others differ by the amounts shown.\n",
@@ -113,7 +118,7 @@ pub fn write(
         }
     }
     writeln!(r, "\n### Quantitative sentences without a row\n")?;
-    for line in super::statements::NOT_ROWS {
+    for line in crate::statements::NOT_ROWS {
         writeln!(r, "- {line}")?;
     }
     writeln!(r)?;
@@ -124,7 +129,7 @@ pub fn write(
         "N/N_p: final number of projectiles (paper, and this run). phi_out: eq. ff. \
          phi_core: within r_out/2. phi_p: mean over {} regenerated projectiles (fewer at the test size). \
          Df: eq. Df over the outer half of the mass, with its fit error.\n",
-        super::measure::TOOTH_SAMPLES
+        crate::measure::TOOTH_SAMPLES
     )?;
     writeln!(
         r,
@@ -226,38 +231,7 @@ pub fn write(
         })),
         "figures": FIGURES,
     });
-    let text = serde_json::to_string_pretty(&summary)? + "\n";
+    let text =
+        serde_json::to_string_pretty(&summary).map_err(PaperError::json("summary.json"))? + "\n";
     out.write(&folder.join("summary.json"), text.as_bytes())
-}
-
-/// Prints the claims table on stdout.
-pub fn print_claims(claims: &[Claim]) -> anyhow::Result<()> {
-    let mut out = std::io::stdout().lock();
-    // Columns as wide as their widest cell, up to 48 characters (longer cells overflow).
-    let width = |f: fn(&Claim) -> &str, min: usize| {
-        claims
-            .iter()
-            .map(|c| f(c).len())
-            .max()
-            .unwrap_or(0)
-            .clamp(min, 48)
-    };
-    let (wi, wp, wm) = (
-        width(|c| &c.id, 2),
-        width(|c| &c.paper, 5),
-        width(|c| &c.measured, 4),
-    );
-    writeln!(
-        out,
-        "{:<wi$}  {:<wp$}  {:<wm$}  verdict",
-        "id", "paper", "ours"
-    )?;
-    for c in claims {
-        writeln!(
-            out,
-            "{:<wi$}  {:<wp$}  {:<wm$}  {} ({})",
-            c.id, c.paper, c.measured, c.verdict, c.difference
-        )?;
-    }
-    Ok(())
 }

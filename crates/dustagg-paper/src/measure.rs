@@ -1,13 +1,16 @@
-//! The analysis of one aggregate of the reproduction (what `dustagg analyze` measures), cached
-//! beside the aggregate as JSON so that a second invocation skips it.
+//! The analysis of one aggregate of the reproduction (what `dustagg analyze` measures: eq. `ff`,
+//! the density profile, eq. `Df`, the transition layer of `ch2-surf-effect`, and the
+//! projectiles' `phi_p` and toothing radius of `ch2-tooth`), cached beside the aggregate as JSON
+//! so that a second invocation skips it.
 
-use super::experiments::Experiment;
-use crate::analyze::{fractal_method, projectile_measures};
-use anyhow::Context;
+use crate::experiments::Experiment;
+use crate::PaperError;
 use dustagg::analysis::{
-    halving_stages, structure_report, transition_at_stages, ProfileBins, ReportOptions,
+    halving_stages, projectile_measures, regenerate_projectiles, structure_report,
+    transition_at_stages, FractalMethod, ProfileBins, ReportOptions, StructureReport,
     TransitionOptions,
 };
+use dustagg::growth::ProjectileKind;
 use dustagg::io::{read_npz, write_atomically, Overwrite};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -17,14 +20,14 @@ use std::path::Path;
 const ANALYSIS_VERSION: u32 = 2;
 
 /// Projectiles regenerated per run for `phi_p` and the toothing radius (as `dustagg analyze`).
-pub const TOOTH_SAMPLES: usize = 64;
+pub(crate) const TOOTH_SAMPLES: usize = 64;
 
 /// Growth stages of the transition-layer figure (`transition`: five halvings of the mass).
 const TRANSITION_STAGES: usize = 5;
 
 /// Everything the report needs from one aggregate.
 #[derive(Clone, Debug, Serialize, Deserialize)]
-pub struct Measured {
+pub(crate) struct Measured {
     /// Monomers.
     pub n: usize,
     /// Outer radius [r0].
@@ -56,10 +59,11 @@ pub struct Measured {
     /// Standard error of `projectile_df` over the regenerated projectiles.
     #[serde(default)]
     pub projectile_df_err: Option<f64>,
-    /// The structure report as `dustagg analyze --json` writes it (profile included).
-    pub report: Value,
+    /// The structure report (`dustagg analyze --json` writes the same fields), profile
+    /// included.
+    pub report: StructureReport,
     /// Structure reports at growth stages (only for the transition figure's run).
-    pub stages: Vec<Value>,
+    pub stages: Vec<StructureReport>,
     /// `r_tr / r_out` at those stages.
     pub stage_r_tr_over_r_out: Vec<Option<f64>>,
 }
@@ -73,14 +77,14 @@ struct Cached {
 
 /// Analyses `aggregate` (the file of `experiment`), or reads the cached analysis written
 /// beside it for the same parameters. Returns the result and whether it was reused.
-pub fn measure_or_reuse(
+pub(crate) fn measure_or_reuse(
     experiment: &Experiment,
     aggregate: &Path,
     with_stages: bool,
     samples: usize,
-) -> anyhow::Result<(Measured, bool)> {
+) -> Result<(Measured, bool), PaperError> {
     let params = experiment.params();
-    let parameters = serde_json::to_value(params)?;
+    let parameters = serde_json::to_value(params).map_err(PaperError::json("run parameters"))?;
     let cache = aggregate.with_extension("analysis.json");
     let expected_samples = if experiment.np > 1 { samples } else { 0 };
     if let Ok(text) = std::fs::read_to_string(&cache) {
@@ -94,18 +98,34 @@ pub fn measure_or_reuse(
             }
         }
     }
-    let context = || format!("analysing {}", aggregate.display());
-    let file = read_npz(aggregate).with_context(context)?;
+    let analysis = |source| PaperError::Analysis {
+        path: aggregate.to_path_buf(),
+        source,
+    };
+    let file = read_npz(aggregate).map_err(PaperError::file(format!(
+        "analysing {}",
+        aggregate.display()
+    )))?;
     let a = &file.aggregate;
     let options = ReportOptions {
         bins: ProfileBins::Absolute(1.0),
-        fractal: fractal_method(Some(&params)),
+        fractal: FractalMethod::for_mode(params.mode),
         transition: TransitionOptions::default(),
         cross_section: None,
     };
-    let report = structure_report(a.positions(), a.events(), &options).with_context(context)?;
-    let projectile =
-        projectile_measures(&params, report.phi_core, samples).with_context(context)?;
+    let report = structure_report(a.positions(), a.events(), &options).map_err(analysis)?;
+    // Regenerated exactly from the run's seed: the file stores only the target.
+    let projectile = match regenerate_projectiles(&params, samples) {
+        Some(sample) => Some(
+            projectile_measures(
+                &sample.members,
+                sample.kind == ProjectileKind::Cca,
+                report.phi_core,
+            )
+            .map_err(analysis)?,
+        ),
+        None => None,
+    };
     let (phi_p, phi_p_err) = match &projectile {
         Some(p) => (p.phi_p, standard_error(&p.phi_each)),
         None => (1.0, 0.0),
@@ -127,15 +147,15 @@ pub fn measure_or_reuse(
             options.bins,
             &TransitionOptions::default(),
         )
-        .with_context(context)?;
+        .map_err(analysis)?;
         let stage_options = ReportOptions {
-            fractal: fractal_method(None),
+            fractal: FractalMethod::default(),
             ..options
         };
         for (&end, layer) in ends.iter().zip(&layers) {
             let stage = structure_report(&a.positions()[..end], &a.events()[..end], &stage_options)
-                .with_context(context)?;
-            stages.push(serde_json::to_value(&stage)?);
+                .map_err(analysis)?;
+            stages.push(stage);
             stage_r_tr_over_r_out.push(layer.layer.map(|l| l.thickness_over_r_out));
         }
     }
@@ -156,7 +176,7 @@ pub fn measure_or_reuse(
             .and_then(|p| p.tooth.map(|t| t.r_tooth_over_r_out)),
         projectile_df,
         projectile_df_err,
-        report: serde_json::to_value(&report)?,
+        report,
         stages,
         stage_r_tr_over_r_out,
     };
@@ -164,16 +184,17 @@ pub fn measure_or_reuse(
         analysis_version: ANALYSIS_VERSION,
         parameters,
         measured: measured.clone(),
-    })?;
+    })
+    .map_err(PaperError::json("the analysis"))?;
     write_atomically(&cache, Overwrite::Allow, |w| {
         std::io::Write::write_all(w, text.as_bytes())
     })
-    .with_context(|| format!("writing {}", cache.display()))?;
+    .map_err(PaperError::file(format!("writing {}", cache.display())))?;
     Ok((measured, false))
 }
 
 /// Standard error of the mean of `values` (0 for fewer than two).
-pub fn standard_error(values: &[f64]) -> f64 {
+pub(crate) fn standard_error(values: &[f64]) -> f64 {
     let n = values.len();
     if n < 2 {
         return 0.0;

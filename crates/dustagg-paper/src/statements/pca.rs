@@ -1,12 +1,12 @@
 //! `ch2-pca`: the PCA column.
 
-use super::super::claims::{sig, Check};
-use super::super::experiments::Column;
-use super::super::Results;
 use super::{
     core_sigma, df_range, flatness_claim, missing, monotone, over, relative_scatter, says, Rows,
     ALL_NP, FLAT_READING, ONE,
 };
+use crate::claims::{sig, Check};
+use crate::experiments::Column;
+use crate::results::Results;
 
 /// `ch2-pca`.
 pub(super) fn pca_claims(results: &Results, rows: &mut Rows) {

@@ -1,8 +1,8 @@
 //! `ch2-relevance`: the disk model of `relevance.rs` against the paper.
 
-use super::super::claims::{sig, Check};
-use super::super::relevance::{Relevance, NT_MAX};
 use super::{list, missing, monotone, says, Rows};
+use crate::claims::{sig, Check};
+use crate::relevance::{Relevance, NT_MAX};
 
 pub(super) fn relevance_claims(r: &Relevance, rows: &mut Rows) {
     const SECTION: &str = "ch2-relevance";

@@ -1,62 +1,49 @@
-//! A small log-log line figure (one or more panels) for Figs. `mdot` and `rel-vel`, which
-//! `dustagg_viz` has no dedicated plot for.
+//! [`LinePlot`]: one or more panels of lines on log-x axes (log or linear y), for figures that
+//! have no dedicated plot: the cumulative accretion of Fig. `mdot` and the restructuring
+//! thresholds of Fig. `rel-vel`. Colours are the other plots' series colours.
 
-use dustagg_viz::plot::Figure;
+use super::{err, font, series_color, Figure};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// One line.
-pub struct Line {
+#[derive(Clone, Debug, PartialEq)]
+pub struct Curve {
     /// Legend text.
     pub label: String,
-    /// (x, y) points, both positive.
+    /// `(x, y)` points; `x` (and `y` on a log axis) positive.
     pub points: Vec<(f64, f64)>,
-    /// Dashed instead of solid.
+    /// Dashed instead of solid (log-y panels only).
     pub dashed: bool,
-    /// Colour index.
+    /// Index into the series colours (as the other plots number their series).
     pub color: usize,
 }
 
-/// One panel of log-log axes.
-pub struct Panel {
+/// One panel: log-x axes with a logarithmic or linear y axis.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LinePanel {
     /// Caption above the axes.
     pub title: String,
     /// x axis description.
     pub x_desc: String,
     /// y axis description.
     pub y_desc: String,
-    /// Lines.
-    pub lines: Vec<Line>,
-    /// Linear y axis (for fractions) instead of logarithmic.
+    /// The lines.
+    pub curves: Vec<Curve>,
+    /// Linear y axis (for fractions; legend lower right) instead of logarithmic (legend upper
+    /// left).
     pub linear_y: bool,
 }
 
-/// Panels side by side.
+/// Panels side by side, 700 x 620 each.
+#[derive(Clone, Debug, PartialEq)]
 pub struct LinePlot {
-    /// The panels.
-    pub panels: Vec<Panel>,
+    /// The panels, left to right.
+    pub panels: Vec<LinePanel>,
 }
 
-const COLORS: [RGBColor; 8] = [
-    RGBColor(31, 119, 180),
-    RGBColor(214, 39, 40),
-    RGBColor(44, 160, 44),
-    RGBColor(255, 127, 14),
-    RGBColor(148, 103, 189),
-    RGBColor(140, 86, 75),
-    RGBColor(227, 119, 194),
-    RGBColor(80, 80, 80),
-];
-
-fn font(size: f64) -> TextStyle<'static> {
-    FontDesc::new(
-        FontFamily::Name(dustagg_viz::fonts::FAMILY),
-        size,
-        FontStyle::Normal,
-    )
-    .into()
-}
-
+/// An axis range over `values`: padded by a factor 1.5 on a log axis; from `min(lo, 0)` to
+/// `1.05 max(hi, 1)` on a linear one (fractions).
 fn range(values: impl Iterator<Item = f64>, log: bool) -> (f64, f64) {
     let (lo, hi) = values
         .filter(|v| v.is_finite() && (!log || *v > 0.0))
@@ -73,7 +60,8 @@ fn range(values: impl Iterator<Item = f64>, log: bool) -> (f64, f64) {
     }
 }
 
-fn log_tick(v: &f64) -> String {
+/// A log-axis tick label at powers of ten only (`1e4`), empty elsewhere.
+fn power_tick(v: &f64) -> String {
     let e = v.log10();
     if (e - e.round()).abs() < 1e-6 {
         format!("1e{}", e.round() as i64)
@@ -88,18 +76,17 @@ impl Figure for LinePlot {
     }
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
-        let err = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
         let areas = root.split_evenly((1, self.panels.len().max(1)));
         for (panel, area) in self.panels.iter().zip(&areas) {
             let xs = || {
                 panel
-                    .lines
+                    .curves
                     .iter()
                     .flat_map(|l| l.points.iter().map(|p| p.0))
             };
             let ys = || {
                 panel
-                    .lines
+                    .curves
                     .iter()
                     .flat_map(|l| l.points.iter().map(|p| p.1))
             };
@@ -111,7 +98,7 @@ impl Figure for LinePlot {
                 .margin(15)
                 .x_label_area_size(55)
                 .y_label_area_size(70);
-            let style = |k: usize| COLORS[k % COLORS.len()].stroke_width(2);
+            let style = |k: usize| series_color(k).stroke_width(2);
             if panel.linear_y {
                 let mut chart = builder
                     .build_cartesian_2d((x0..x1).log_scale(), y0..y1)
@@ -120,13 +107,13 @@ impl Figure for LinePlot {
                     .configure_mesh()
                     .x_desc(&panel.x_desc)
                     .y_desc(&panel.y_desc)
-                    .x_label_formatter(&log_tick)
+                    .x_label_formatter(&power_tick)
                     .label_style(font(16.0))
                     .axis_desc_style(font(18.0))
                     .light_line_style(RGBColor(235, 235, 235))
                     .draw()
                     .map_err(err)?;
-                for line in &panel.lines {
+                for line in &panel.curves {
                     let s = style(line.color);
                     let series = chart
                         .draw_series(LineSeries::new(line.points.iter().copied(), s))
@@ -151,14 +138,14 @@ impl Figure for LinePlot {
                     .configure_mesh()
                     .x_desc(&panel.x_desc)
                     .y_desc(&panel.y_desc)
-                    .x_label_formatter(&log_tick)
-                    .y_label_formatter(&log_tick)
+                    .x_label_formatter(&power_tick)
+                    .y_label_formatter(&power_tick)
                     .label_style(font(16.0))
                     .axis_desc_style(font(18.0))
                     .light_line_style(RGBColor(235, 235, 235))
                     .draw()
                     .map_err(err)?;
-                for line in &panel.lines {
+                for line in &panel.curves {
                     let s = style(line.color);
                     let points = line.points.iter().copied();
                     let series = if line.dashed {
@@ -185,5 +172,55 @@ impl Figure for LinePlot {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plot::{plot_bytes, PlotFormat};
+
+    fn panel(linear_y: bool) -> LinePanel {
+        LinePanel {
+            title: "t".into(),
+            x_desc: "x".into(),
+            y_desc: "y".into(),
+            curves: vec![
+                Curve {
+                    label: "solid".into(),
+                    points: vec![(1.0, 0.1), (10.0, 0.5), (100.0, 0.9)],
+                    dashed: false,
+                    color: 0,
+                },
+                Curve {
+                    label: "dashed".into(),
+                    points: vec![(1.0, 0.2), (100.0, 0.4)],
+                    dashed: true,
+                    color: 1,
+                },
+            ],
+            linear_y,
+        }
+    }
+
+    #[test]
+    fn panels_draw_side_by_side_in_both_formats() {
+        let figure = LinePlot {
+            panels: vec![panel(true), panel(false)],
+        };
+        assert_eq!(figure.size(), (1400, 620));
+        let png = plot_bytes(&figure, PlotFormat::Png).unwrap();
+        assert_eq!(&png[1..4], b"PNG");
+        let svg = String::from_utf8(plot_bytes(&figure, PlotFormat::Svg).unwrap()).unwrap();
+        assert!(svg.contains("dashed") && svg.contains("1e2"), "{svg}");
+    }
+
+    #[test]
+    fn ranges_pad_log_axes_and_cover_fractions() {
+        assert_eq!(range([2.0, 8.0].into_iter(), true), (2.0 / 1.5, 12.0));
+        assert_eq!(range([0.2, 0.5].into_iter(), false), (0.0, 1.05));
+        assert_eq!(range(std::iter::empty(), true), (1.0, 10.0));
+        assert_eq!(power_tick(&1000.0), "1e3");
+        assert_eq!(power_tick(&300.0), "");
     }
 }

@@ -1,10 +1,10 @@
 //! `ch2-rot`: the rotating CCA^a column against the CCA column.
 
-use super::super::claims::{sig, Check};
-use super::super::experiments::Column;
-use super::super::measure::{standard_error, Measured};
-use super::super::Results;
 use super::{df_values, list, mean, missing, over, says, Rows, ONE};
+use crate::claims::{sig, Check};
+use crate::experiments::Column;
+use crate::measure::{standard_error, Measured};
+use crate::results::Results;
 
 /// `ch2-rot`: the CCA^a column against the CCA column.
 pub(super) fn rotation_claims(results: &Results, rows: &mut Rows) {

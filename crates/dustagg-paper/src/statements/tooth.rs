@@ -1,10 +1,10 @@
 //! `ch2-tooth`: toothing of the projectiles into the aggregate, and the zeta fit.
 
-use super::super::claims::{sig, Check};
-use super::super::experiments::Column;
-use super::super::measure::Measured;
-use super::super::Results;
 use super::{list, missing, monotone, over, says, spearman, Rows, Value, ONE, PROJECTILE_NP};
+use crate::claims::{sig, Check};
+use crate::experiments::Column;
+use crate::measure::Measured;
+use crate::results::Results;
 use dustagg::analysis::ZetaFit;
 
 /// `ch2-tooth`.

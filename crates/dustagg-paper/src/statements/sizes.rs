@@ -1,9 +1,9 @@
 //! `ch2-results`: the sizes of the largest runs.
 
-use super::super::claims::Check;
-use super::super::experiments::Column;
-use super::super::Results;
 use super::{list, missing, says, Rows};
+use crate::claims::Check;
+use crate::experiments::Column;
+use crate::results::Results;
 
 /// `ch2-results`: the sizes of the largest runs.
 pub(super) fn results_claims(results: &Results, rows: &mut Rows) {

@@ -29,13 +29,13 @@ mod sizes;
 mod surface;
 mod tooth;
 
-use super::claims::{claim, sig, Check, Claim, Statement};
-use super::experiments::Column;
-use super::measure::{standard_error, Measured};
-use super::Results;
+use crate::claims::{claim, sig, Check, Claim, Statement};
+use crate::experiments::Column;
+use crate::measure::{standard_error, Measured};
+use crate::results::Results;
 
 /// Quantitative sentences of those sections that are not rows, and why.
-pub const NOT_ROWS: [&str; 8] = [
+pub(crate) const NOT_ROWS: [&str; 8] = [
     "ch2-pca: \"a scale bar that represents the length of 100 um, i.e. 100 monomer diameters\" \
      is how the figures are drawn (r0 = 0.5 um); Figs. PCA-img-nr and CCA-img-nr are drawn so.",
     "ch2-surf-effect: the transition layer begins \"where the filling factor drops below the \
@@ -60,25 +60,18 @@ pub const NOT_ROWS: [&str; 8] = [
 
 /// Uncertainty of a core filling factor from one aggregate: the standard error of the shell
 /// values within `r_out / 2` (shells of 1 r0 from 0.1 r_out).
-pub fn core_sigma(m: &Measured) -> f64 {
+pub(crate) fn core_sigma(m: &Measured) -> f64 {
     standard_error(&shells(m, 0.1, 0.5))
 }
 
 /// Filling factors of the profile's shells (1 r0 wide) with `low <= r / r_out <= high`.
 fn shells(m: &Measured, low: f64, high: f64) -> Vec<f64> {
-    m.report["profile"]
-        .as_array()
-        .map(|points| {
-            points
-                .iter()
-                .filter(|p| {
-                    let x = p["r_over_r_out"].as_f64().unwrap_or(f64::NAN);
-                    (low..=high).contains(&x)
-                })
-                .filter_map(|p| p["phi"].as_f64())
-                .collect()
-        })
-        .unwrap_or_default()
+    m.report
+        .profile
+        .iter()
+        .filter(|p| (low..=high).contains(&p.r_over_r_out))
+        .map(|p| p.phi)
+        .collect()
 }
 
 /// Mean phi of the shells at 0.3-0.5 r_out over that at 0.1-0.3 r_out.
@@ -268,7 +261,7 @@ const ALL_NP: [u64; 9] = [1, 2, 4, 8, 16, 32, 64, 128, 256];
 const PROJECTILE_NP: [u64; 8] = [2, 4, 8, 16, 32, 64, 128, 256];
 
 /// Every claim, in the paper's order.
-pub fn all(results: &Results) -> Vec<Claim> {
+pub(crate) fn all(results: &Results) -> Vec<Claim> {
     let mut rows = Rows { out: Vec::new() };
     sizes::results_claims(results, &mut rows);
     pca::pca_claims(results, &mut rows);

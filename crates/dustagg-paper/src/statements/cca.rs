@@ -1,13 +1,13 @@
 //! `ch2-cca`: the CCA column.
 
-use super::super::claims::{sig, Check};
-use super::super::experiments::Column;
-use super::super::measure::Measured;
-use super::super::Results;
 use super::{
     core_sigma, df_range, flatness_claim, largest_ratio_at_most_one, list, missing, monotone, over,
     relative_scatter, says, worst_near_one, Rows, ALL_NP, FLAT_READING, ONE,
 };
+use crate::claims::{sig, Check};
+use crate::experiments::Column;
+use crate::measure::Measured;
+use crate::results::Results;
 
 /// `ch2-cca`.
 pub(super) fn cca_claims(results: &Results, rows: &mut Rows) {

@@ -1,8 +1,8 @@
 //! `ch2-surf-effect`: the growth stages of the surface and transition layers.
 
-use super::super::experiments::Column;
-use super::super::Results;
 use super::{missing, monotone, says, Rows, ONE};
+use crate::experiments::Column;
+use crate::results::Results;
 
 /// `ch2-surf-effect`: the five growth stages of the PCA N_p = 1 run (Fig. `transition`).
 pub(super) fn surface_claims(results: &Results, rows: &mut Rows) {
@@ -28,7 +28,7 @@ pub(super) fn surface_claims(results: &Results, rows: &mut Rows) {
                 let v: Vec<f64> = m
                     .stages
                     .iter()
-                    .map(|s| s["phi_out"].as_f64().unwrap_or(f64::NAN))
+                    .map(|s| s.phi_out)
                     .collect();
                 monotone(&v, true, &format!("- ({ONE}, its growth stages)"))
             }
@@ -47,7 +47,7 @@ pub(super) fn surface_claims(results: &Results, rows: &mut Rows) {
             Some(s) if s.len() >= 2 => {
                 let thickness: Vec<f64> = s
                     .iter()
-                    .map(|(x, stage)| x * stage["r_out"].as_f64().unwrap_or(f64::NAN))
+                    .map(|(x, stage)| x * stage.r_out)
                     .collect();
                 monotone(&thickness, true, spread)
             }
@@ -84,7 +84,7 @@ pub(super) fn surface_claims(results: &Results, rows: &mut Rows) {
             Some(s) if s.len() >= 2 => {
                 let v: Vec<f64> = s
                     .iter()
-                    .map(|(_, stage)| stage["v_tr_over_v"].as_f64().unwrap_or(f64::NAN))
+                    .map(|(_, stage)| stage.v_tr_over_v.unwrap_or(f64::NAN))
                     .collect();
                 monotone(&v, false, spread)
             }

@@ -1,15 +1,23 @@
-//! Every figure of the paper, as PNG and SVG, with its data as CSV, in `DIR/figures/`.
+//! Every figure of the paper, as PNG and SVG, with its data as CSV, in `DIR/figures/`: the
+//! aggregate images (Figs. `PCA-img-nr`, `CCA-img-nr`), the filling factors (Fig. `ff-vs-np`),
+//! the density profiles (Figs. `density-shells-nr`, `CCAdensity-shells-nr`,
+//! `CCAdensity-shells-r`), the transition layer (Fig. `transition`), the toothing (Fig. `tooth`)
+//! and the disk model (Figs. `mdot`, `rel-vel`), all drawn by `dustagg_viz`.
+//!
+//! The filling-factor and toothing plots are built from the CSV they are written with, so the
+//! figure shows exactly the data file beside it.
 
-use super::experiments::Column;
-use super::lines::{Line, LinePlot, Panel};
-use super::{Results, Written};
-use anyhow::Context;
+use crate::experiments::Column;
+use crate::results::{Results, Written};
+use crate::PaperError;
 use dustagg::io::read_npz;
-use dustagg_viz::plot::input::{parse_report, Table};
+use dustagg_viz::plot::input::{report_of, Table};
 use dustagg_viz::plot::{
-    plot_bytes, FillingPlot, PlotFormat, ProfilePlot, ProfileSeries, ToothPlot, TransitionPlot,
+    plot_bytes, Curve, FillingPlot, LinePanel, LinePlot, PlotFormat, ProfilePlot, ProfileSeries,
+    ToothPlot, TransitionPlot,
 };
 use dustagg_viz::render::{render_with_vector, RenderOptions, ScaleBar, Scene};
+use dustagg_viz::VizError;
 use dustagg_viz::{ColorMode, SvgOptions};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -32,12 +40,12 @@ pub const FIGURES: [&str; 10] = [
 const IMAGE_NP: [u64; 6] = [1, 4, 16, 32, 64, 256];
 
 /// Draws every figure into `folder`.
-pub fn draw_all(
+pub(crate) fn draw_all(
     results: &Results,
     folder: &Path,
     panel_size: usize,
     out: &mut Written,
-) -> anyhow::Result<()> {
+) -> Result<(), PaperError> {
     for (column, name) in [(Column::Pca, "PCA-img-nr"), (Column::Cca, "CCA-img-nr")] {
         images(results, column, folder, name, panel_size, out)?;
     }
@@ -63,7 +71,7 @@ fn images(
     name: &str,
     size: usize,
     out: &mut Written,
-) -> anyhow::Result<()> {
+) -> Result<(), PaperError> {
     let mut csv = String::from("panel,np,file,n,r_out\n");
     let mut files = Vec::new();
     let mut labels = Vec::new();
@@ -71,7 +79,10 @@ fn images(
         let Some(path) = results.file(column, *np) else {
             continue;
         };
-        let file = read_npz(path).with_context(|| format!("cannot render {}", path.display()))?;
+        let file = read_npz(path).map_err(PaperError::file(format!(
+            "cannot render {}",
+            path.display()
+        )))?;
         let label = char::from(b'A' + k as u8).to_string();
         let m = results.run(column, *np);
         writeln!(
@@ -104,9 +115,12 @@ fn images(
         grid: Some((3, 2)),
         ..RenderOptions::default()
     };
-    let (rendered, vector) =
-        render_with_vector(&scenes, &options).with_context(|| format!("rendering {name}"))?;
-    let png = rendered.image.to_png()?;
+    let (rendered, vector) = render_with_vector(&scenes, &options)
+        .map_err(PaperError::figure(format!("rendering {name}")))?;
+    let png = rendered
+        .image
+        .to_png()
+        .map_err(PaperError::figure(format!("encoding {name}")))?;
     let svg = vector.to_svg(&SvgOptions::default());
     out.write(&folder.join(format!("{name}.png")), &png)?;
     out.write(&folder.join(format!("{name}.svg")), svg.text.as_bytes())?;
@@ -118,25 +132,31 @@ fn both_formats(
     name: &str,
     csv: &str,
     out: &mut Written,
-    draw: impl Fn(PlotFormat) -> anyhow::Result<Vec<u8>>,
-) -> anyhow::Result<()> {
-    out.write(&folder.join(format!("{name}.png")), &draw(PlotFormat::Png)?)?;
-    out.write(&folder.join(format!("{name}.svg")), &draw(PlotFormat::Svg)?)?;
+    draw: impl Fn(PlotFormat) -> Result<Vec<u8>, VizError>,
+) -> Result<(), PaperError> {
+    let drawn = |format| draw(format).map_err(PaperError::figure(format!("drawing {name}")));
+    out.write(
+        &folder.join(format!("{name}.png")),
+        &drawn(PlotFormat::Png)?,
+    )?;
+    out.write(
+        &folder.join(format!("{name}.svg")),
+        &drawn(PlotFormat::Svg)?,
+    )?;
     out.write(&folder.join(format!("{name}.csv")), csv.as_bytes())
 }
 
-fn ff_vs_np(results: &Results, folder: &Path, out: &mut Written) -> anyhow::Result<()> {
+fn ff_vs_np(results: &Results, folder: &Path, out: &mut Written) -> Result<(), PaperError> {
     let mut csv = String::from("series,np,phi,phi_p\n");
     for column in Column::ALL {
         for (e, m) in results.column(column) {
             writeln!(csv, "{},{},{},{}", column.name(), e.np, m.phi_out, m.phi_p)?;
         }
     }
-    let table = Table::parse("ff-vs-np.csv", &csv)?;
-    let figure = FillingPlot::from_table(&table)?;
-    both_formats(folder, "ff-vs-np", &csv, out, |f| {
-        Ok(plot_bytes(&figure, f)?)
-    })
+    let figure = Table::parse("ff-vs-np.csv", &csv)
+        .and_then(|table| FillingPlot::from_table(&table))
+        .map_err(PaperError::figure("Fig. ff-vs-np"))?;
+    both_formats(folder, "ff-vs-np", &csv, out, |f| plot_bytes(&figure, f))
 }
 
 fn profiles(
@@ -145,60 +165,46 @@ fn profiles(
     folder: &Path,
     name: &str,
     out: &mut Written,
-) -> anyhow::Result<()> {
+) -> Result<(), PaperError> {
     let mut csv = String::from("np,r,r_over_r_out,phi\n");
     let mut series = Vec::new();
     let mut masses = Vec::new();
     for (e, m) in results.column(column) {
-        for p in m.report["profile"].as_array().into_iter().flatten() {
-            writeln!(
-                csv,
-                "{},{},{},{}",
-                e.np,
-                p["r"].as_f64().unwrap_or(f64::NAN),
-                p["r_over_r_out"].as_f64().unwrap_or(f64::NAN),
-                p["phi"].as_f64().unwrap_or(f64::NAN)
-            )?;
+        for p in &m.report.profile {
+            writeln!(csv, "{},{},{},{}", e.np, p.r, p.r_over_r_out, p.phi)?;
         }
-        let report = parse_report(&e.stem(), &m.report.to_string())?;
         series.push(ProfileSeries {
             label: format!("N_p = {}", e.np),
-            report,
+            report: report_of(&e.stem(), &m.report).map_err(PaperError::figure(name))?,
         });
         masses.push(e.np as f64);
     }
-    let figure = ProfilePlot::new(series, Some(masses), false)?;
-    both_formats(folder, name, &csv, out, |f| Ok(plot_bytes(&figure, f)?))
+    let figure = ProfilePlot::new(series, Some(masses), false).map_err(PaperError::figure(name))?;
+    both_formats(folder, name, &csv, out, |f| plot_bytes(&figure, f))
 }
 
-fn transition(results: &Results, folder: &Path, out: &mut Written) -> anyhow::Result<()> {
+fn transition(results: &Results, folder: &Path, out: &mut Written) -> Result<(), PaperError> {
     let mut csv = String::from("stage_n,r_tr_over_r_out,r,phi\n");
     let mut stages = Vec::new();
     if let Some(m) = results.run(Column::Pca, 1) {
         for (stage, layer) in m.stages.iter().zip(&m.stage_r_tr_over_r_out) {
-            let n = stage["n"].as_u64().unwrap_or(0);
-            for p in stage["profile"].as_array().into_iter().flatten() {
-                writeln!(
-                    csv,
-                    "{n},{},{},{}",
-                    layer.map_or(String::new(), |v| v.to_string()),
-                    p["r"].as_f64().unwrap_or(f64::NAN),
-                    p["phi"].as_f64().unwrap_or(f64::NAN)
-                )?;
+            let n = stage.n;
+            let layer = layer.map_or(String::new(), |v| v.to_string());
+            for p in &stage.profile {
+                writeln!(csv, "{n},{layer},{},{}", p.r, p.phi)?;
             }
             stages.push(ProfileSeries {
                 label: format!("N = {n}"),
-                report: parse_report("transition stage", &stage.to_string())?,
+                report: report_of("transition stage", stage)
+                    .map_err(PaperError::figure("Fig. transition"))?,
             });
         }
     }
-    let figure = TransitionPlot::new(stages)?;
-    both_formats(folder, "transition", &csv, out, |f| {
-        Ok(plot_bytes(&figure, f)?)
-    })
+    let figure = TransitionPlot::new(stages).map_err(PaperError::figure("Fig. transition"))?;
+    both_formats(folder, "transition", &csv, out, |f| plot_bytes(&figure, f))
 }
 
-fn tooth(results: &Results, folder: &Path, out: &mut Written) -> anyhow::Result<()> {
+fn tooth(results: &Results, folder: &Path, out: &mut Written) -> Result<(), PaperError> {
     let mut csv = String::from("series,np,phi_p,phi,r_tooth_over_r_out\n");
     for column in Column::ALL {
         // Runs whose toothing radius is undefined (phi/phi_p above the projectiles' profile)
@@ -216,19 +222,20 @@ fn tooth(results: &Results, folder: &Path, out: &mut Written) -> anyhow::Result<
             }
         }
     }
-    let table = Table::parse("tooth.csv", &csv)?;
-    let figure = ToothPlot::from_table(&table)?;
-    both_formats(folder, "tooth", &csv, out, |f| Ok(plot_bytes(&figure, f)?))
+    let figure = Table::parse("tooth.csv", &csv)
+        .and_then(|table| ToothPlot::from_table(&table))
+        .map_err(PaperError::figure("Fig. tooth"))?;
+    both_formats(folder, "tooth", &csv, out, |f| plot_bytes(&figure, f))
 }
 
-fn mdot(results: &Results, folder: &Path, out: &mut Written) -> anyhow::Result<()> {
+fn mdot(results: &Results, folder: &Path, out: &mut Written) -> Result<(), PaperError> {
     let mut csv = String::from("n_target,n_projectile,cumulative_fraction\n");
-    let mut lines = Vec::new();
+    let mut curves = Vec::new();
     for (k, c) in results.relevance.accretion.iter().enumerate() {
         for (n, f) in &c.points {
             writeln!(csv, "{},{n},{f}", c.n_target)?;
         }
-        lines.push(Line {
+        curves.push(Curve {
             label: format!("N_t = 1e{}", c.n_target.log10().round()),
             points: c.points.iter().copied().filter(|p| p.1 > 0.0).collect(),
             dashed: false,
@@ -236,22 +243,22 @@ fn mdot(results: &Results, folder: &Path, out: &mut Written) -> anyhow::Result<(
         });
     }
     let figure = LinePlot {
-        panels: vec![Panel {
+        panels: vec![LinePanel {
             title: "Cumulative mass accumulation (1 AU, r0 = 0.5 um, PCA)".into(),
             x_desc: "projectile mass N_p [monomers]".into(),
             y_desc: "cumulative fraction of dm_t/dt".into(),
-            lines,
+            curves,
             linear_y: true,
         }],
     };
-    both_formats(folder, "mdot", &csv, out, |f| Ok(plot_bytes(&figure, f)?))
+    both_formats(folder, "mdot", &csv, out, |f| plot_bytes(&figure, f))
 }
 
-fn rel_vel(results: &Results, folder: &Path, out: &mut Written) -> anyhow::Result<()> {
+fn rel_vel(results: &Results, folder: &Path, out: &mut Written) -> Result<(), PaperError> {
     let mut csv = String::from("au,material,r0_um,n_target,n_projectile_threshold\n");
     let mut panels = Vec::new();
     for (au, letter) in [(1.0, "A"), (10.0, "B")] {
-        let mut lines = Vec::new();
+        let mut curves = Vec::new();
         for (k, l) in results
             .relevance
             .thresholds
@@ -262,23 +269,21 @@ fn rel_vel(results: &Results, folder: &Path, out: &mut Written) -> anyhow::Resul
             for (nt, np) in &l.points {
                 writeln!(csv, "{au},{},{},{nt},{np}", l.material, l.r0_um)?;
             }
-            lines.push(Line {
+            curves.push(Curve {
                 label: format!("{} r0 = {} um", l.material, l.r0_um),
                 points: l.points.clone(),
                 dashed: l.material == "ice",
                 color: k % 3,
             });
         }
-        panels.push(Panel {
+        panels.push(LinePanel {
             title: format!("{letter}: E = 5 E_roll at {au} AU"),
             x_desc: "target mass N_t [monomers]".into(),
             y_desc: "projectile mass N_p [monomers]".into(),
-            lines,
+            curves,
             linear_y: false,
         });
     }
     let figure = LinePlot { panels };
-    both_formats(folder, "rel-vel", &csv, out, |f| {
-        Ok(plot_bytes(&figure, f)?)
-    })
+    both_formats(folder, "rel-vel", &csv, out, |f| plot_bytes(&figure, f))
 }

@@ -2,26 +2,25 @@
 //! the same library calls as `dustagg disk accretion` and `dustagg disk restructuring` with
 //! their defaults (MMSN of Table `mdot-model`, alpha = 1e-2, St12* solved, PCA phi = 0.15).
 
-use anyhow::Context;
 use dustagg::disk::constants::{MICROMETRE_CM, YEAR_S};
 use dustagg::disk::velocity::boundary_ratio;
 use dustagg::disk::{
-    AccretionModel, MonomerMaterial, Nebula, ParticleModel, PowerLawDisk, ProjectedArea,
+    AccretionModel, DiskError, MonomerMaterial, Nebula, ParticleModel, PowerLawDisk, ProjectedArea,
     RestructuringModel, TablePreset,
 };
 
 /// Largest target of the restructuring search [monomers], as `dustagg disk restructuring`.
-pub const NT_MAX: f64 = 1e10;
+pub(crate) const NT_MAX: f64 = 1e10;
 
 /// Filling factor of the fluffier aggregates of hierarchical growth (the PCA-projectile core
 /// of `ch2-pca`), against the PCA 0.15 of Fig. `rel-vel`.
-pub const FLUFFY_PHI: f64 = 0.02;
+pub(crate) const FLUFFY_PHI: f64 = 0.02;
 
 /// Monomer radii of Fig. `rel-vel` [um]: 300 A, 0.1 um, 0.5 um.
-pub const RADII_UM: [f64; 3] = [0.03, 0.1, 0.5];
+pub(crate) const RADII_UM: [f64; 3] = [0.03, 0.1, 0.5];
 
 /// One line of Fig. `mdot`: the cumulative accretion of one target.
-pub struct AccretionCurve {
+pub(crate) struct AccretionCurve {
     /// Target mass [monomers].
     pub n_target: f64,
     /// (projectile mass, cumulative fraction).
@@ -31,7 +30,7 @@ pub struct AccretionCurve {
 }
 
 /// One line of Fig. `rel-vel`.
-pub struct ThresholdLine {
+pub(crate) struct ThresholdLine {
     /// `1` or `10` [AU].
     pub au: f64,
     /// `silicate` or `ice`.
@@ -50,7 +49,7 @@ pub struct ThresholdLine {
 
 /// One entry of Table `mdot-model` beside the gas of the table's caption (`Sigma ~ r^-1` with
 /// 0.025 solar masses within 100 AU, `T ~ r^-0.5`, Hayashi's 280 K at 1 AU).
-pub struct TableEntry {
+pub(crate) struct TableEntry {
     /// 1 or 10 [AU].
     pub au: f64,
     /// Symbol.
@@ -64,7 +63,7 @@ pub struct TableEntry {
 }
 
 /// Relative velocities of one pair at 10 AU against 1 AU.
-pub struct TenAuPair {
+pub(crate) struct TenAuPair {
     /// Target [monomers].
     pub n_target: f64,
     /// Projectile [monomers].
@@ -76,7 +75,7 @@ pub struct TenAuPair {
 }
 
 /// Everything of `ch2-relevance` the report uses.
-pub struct Relevance {
+pub(crate) struct Relevance {
     /// Fig. `mdot` at 1 AU, r0 = 0.5 um silicate.
     pub accretion: Vec<AccretionCurve>,
     /// Target mass where targets leave the smallest eddies (St12* > Re^-1/2), 1 AU.
@@ -115,10 +114,8 @@ impl Relevance {
     }
 }
 
-fn nebula(au: f64) -> anyhow::Result<Nebula> {
-    Ok(TablePreset::from_au(au)
-        .with_context(|| format!("MMSN table at {au} AU"))?
-        .nebula())
+fn nebula(au: f64) -> Result<Nebula, DiskError> {
+    Ok(TablePreset::from_au(au)?.nebula())
 }
 
 /// Targets from `min` to `max`, `per_decade` per decade.
@@ -130,7 +127,7 @@ fn log_grid(min: f64, max: f64, per_decade: usize) -> Vec<f64> {
 }
 
 /// Computes the relevance numbers and curves.
-pub fn compute() -> anyhow::Result<Relevance> {
+pub(crate) fn compute() -> Result<Relevance, DiskError> {
     let one_au = nebula(1.0)?;
     let silicate = MonomerMaterial::silicate();
     let micron = RestructuringModel::paper(silicate, 0.5 * MICROMETRE_CM)?;
@@ -238,12 +235,8 @@ pub fn compute() -> anyhow::Result<Relevance> {
         (1.0, [0.5, 0.5, 0.05, 5.0, 0.005, 0.05]),
         (10.0, [0.005, 0.05, 5.0, 0.5, 0.05, 0.5]),
     ] {
-        let published = TablePreset::from_au(au)
-            .with_context(|| format!("MMSN table at {au} AU"))?
-            .values();
-        let model = caption
-            .at(au)
-            .with_context(|| format!("caption disk at {au} AU"))?;
+        let published = TablePreset::from_au(au)?.values();
+        let model = caption.at(au)?;
         let entries = [
             (
                 "rho_g [1e-11 g/cm^3]",

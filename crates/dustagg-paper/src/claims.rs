@@ -6,9 +6,37 @@
 //! and the size of the difference is always given.
 
 use serde::Serialize;
+use std::fmt;
+
+/// Whether our value agrees with the paper's (the rule above). Serialised, and displayed, as
+/// `agrees` or `differs`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Verdict {
+    /// Within the margin.
+    Agrees,
+    /// Outside it, or not measured.
+    Differs,
+}
+
+impl Verdict {
+    /// `agrees` or `differs`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Verdict::Agrees => "agrees",
+            Verdict::Differs => "differs",
+        }
+    }
+}
+
+impl fmt::Display for Verdict {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
 
 /// One row of the claims table (and of `summary.json`'s `claims`).
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Claim {
     /// Stable identifier.
     pub id: String,
@@ -22,8 +50,8 @@ pub struct Claim {
     pub measured: String,
     /// Our uncertainty and where it comes from.
     pub uncertainty: String,
-    /// `agrees` or `differs`.
-    pub verdict: String,
+    /// Whether ours agrees with the paper's.
+    pub verdict: Verdict,
     /// Ours minus the paper's (or the bound's), with the margin used.
     pub difference: String,
     /// How the sentence was turned into a number and a tolerance, where that is an
@@ -50,7 +78,7 @@ pub fn sig(x: f64) -> String {
 }
 
 /// What is compared.
-pub enum Check {
+pub(crate) enum Check {
     /// `paper` with stated `precision`; ours `measured` +- `sigma`.
     Near {
         paper: f64,
@@ -207,7 +235,7 @@ fn signed(x: f64) -> String {
 
 /// What the paper says in one row: id, section, the sentence (shortened), its value with the
 /// tolerance, and the reading where that is an interpretation (`""`: none).
-pub struct Statement<'a> {
+pub(crate) struct Statement<'a> {
     /// Stable identifier.
     pub id: &'a str,
     /// The paper's section label.
@@ -221,7 +249,7 @@ pub struct Statement<'a> {
 }
 
 /// Builds a claim row from a statement and what we measured.
-pub fn claim(s: &Statement, measured: String, uncertainty: String, check: Check) -> Claim {
+pub(crate) fn claim(s: &Statement, measured: String, uncertainty: String, check: Check) -> Claim {
     let (agrees, difference) = check.judge();
     Claim {
         id: s.id.to_string(),
@@ -230,7 +258,11 @@ pub fn claim(s: &Statement, measured: String, uncertainty: String, check: Check)
         paper: s.paper.to_string(),
         measured,
         uncertainty,
-        verdict: if agrees { "agrees" } else { "differs" }.to_string(),
+        verdict: if agrees {
+            Verdict::Agrees
+        } else {
+            Verdict::Differs
+        },
         difference,
         reading: (!s.reading.is_empty()).then(|| s.reading.to_string()),
     }
@@ -283,6 +315,35 @@ mod tests {
             .judge()
             .0
         );
+    }
+
+    #[test]
+    fn verdicts_serialise_as_words() {
+        let s = Statement {
+            id: "x",
+            section: "ch2-pca",
+            text: "t",
+            paper: "p",
+            reading: "",
+        };
+        let holds = |holds| Check::Holds {
+            holds,
+            why: "w".into(),
+        };
+        let yes = claim(&s, "m".into(), "u".into(), holds(true));
+        let no = claim(&s, "m".into(), "u".into(), holds(false));
+        let missing = Check::Missing { why: "w".into() };
+        assert_eq!(yes.verdict, Verdict::Agrees);
+        assert_eq!(no.verdict, Verdict::Differs);
+        assert_eq!(
+            claim(&s, "m".into(), "u".into(), missing).verdict,
+            Verdict::Differs
+        );
+        let json = serde_json::to_value(&yes).unwrap();
+        assert_eq!(json["verdict"], "agrees");
+        assert!(json.get("reading").is_none());
+        assert_eq!(serde_json::to_value(&no).unwrap()["verdict"], "differs");
+        assert_eq!(format!("**{}**", Verdict::Differs), "**differs**");
     }
 
     #[test]
