@@ -61,7 +61,7 @@ pub struct Summary {
     pub reused: usize,
     /// Runs resumed from checkpoints.
     pub resumed: usize,
-    /// Wall time [s] from the start to the report (as `report.md` states it).
+    /// Wall time in seconds from the start to the report (as `report.md` states it).
     pub wall_time_s: f64,
 }
 

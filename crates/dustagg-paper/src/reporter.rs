@@ -77,7 +77,7 @@ pub enum Message {
         outcome: RunOutcome,
         /// Its monomers.
         monomers: usize,
-        /// Its growth wall time [s] (of the original growth when reused).
+        /// Its growth wall time in seconds (of the original growth when reused).
         wall_time_s: f64,
     },
     /// Every run is ready.

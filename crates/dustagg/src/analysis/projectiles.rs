@@ -19,7 +19,7 @@ use crate::math::Point;
 /// Smallest sub-cluster block of CCA fractal-dimension fits (monomers).
 pub const CCA_MIN_BLOCK: usize = 16;
 
-/// Shell width [r0] of the projectiles' mean cumulative profile.
+/// Shell width (in `r0`) of the projectiles' mean cumulative profile.
 const PROFILE_STEP: f64 = 0.25;
 
 /// The measures of a sample of projectiles.
@@ -27,7 +27,7 @@ const PROFILE_STEP: f64 = 0.25;
 pub struct ProjectileMeasures {
     /// Mean projectile filling factor `phi_p`, from the mean cumulative profile.
     pub phi_p: f64,
-    /// Mean projectile outer radius [r0].
+    /// Mean projectile outer radius, in `r0`.
     pub r_out: f64,
     /// Filling factor `phi_out` of each projectile (for the spread of `phi_p`).
     pub phi_each: Vec<f64>,
