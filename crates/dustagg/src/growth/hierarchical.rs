@@ -67,23 +67,35 @@ pub(crate) fn sequential_run(params: &GrowthParams) -> SequentialRun {
     }
 }
 
-/// The monomer centres (about each one's centre of mass) of the first `count` projectiles of
-/// the hierarchical run `params`, exactly as the run built them: a run's projectiles can be
-/// measured from its parameters alone. Empty for runs without projectiles of their own (PCA,
-/// CCA, `N_p = 1`).
-pub fn sample_projectiles(params: &GrowthParams, count: usize) -> Vec<Vec<Point>> {
+/// Projectiles regenerated from a hierarchical run's parameters.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RegeneratedProjectiles {
+    /// How they were built.
+    pub kind: ProjectileKind,
+    /// Monomer centres of each, in the order the run drew them.
+    pub members: Vec<Vec<Point>>,
+}
+
+/// Regenerates the first `samples` projectiles of a hierarchical run exactly from its seed
+/// (built with rotation when the run's were). `None` for other runs, monomer projectiles or no
+/// samples.
+pub fn regenerate_projectiles(
+    params: &GrowthParams,
+    samples: usize,
+) -> Option<RegeneratedProjectiles> {
     let (GrowthMode::Hierarchical, Some(kind)) = (params.mode, params.projectile) else {
-        return Vec::new();
+        return None;
     };
-    let size = params.projectile_monomers() as usize;
-    if size <= 1 {
-        return Vec::new();
+    let size = params.projectile_size.unwrap_or(1) as usize;
+    if size <= 1 || samples == 0 {
+        return None;
     }
     let source = FreshProjectiles::new(kind, size, params.seed)
         .with_rotation(params.projectile_rotation == Some(true));
-    (0..count as u64)
+    let members = (0..samples as u64)
         .map(|i| source.projectile(i).members)
-        .collect()
+        .collect();
+    Some(RegeneratedProjectiles { kind, members })
 }
 
 /// A freshly built aggregate for every collision, from stream `(seed, Projectile, index)`.

@@ -34,7 +34,9 @@ mod target;
 mod trials;
 
 pub use body::{Monomers, Projectile, ProjectileSource};
-pub use hierarchical::{sample_projectiles, FreshProjectiles, ProjectilePool};
+pub use hierarchical::{
+    regenerate_projectiles, FreshProjectiles, ProjectilePool, RegeneratedProjectiles,
+};
 pub use params::{
     GrowthError, GrowthMode, GrowthParams, ProjectileKind, Stop, TrajectoryKind, MAX_MONOMERS,
 };
