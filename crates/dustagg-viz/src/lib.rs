@@ -1,4 +1,4 @@
-//! Pictures of dust aggregates (issue 6): orthographic sphere renders with diffuse shading, an
+//! Pictures of dust aggregates: orthographic sphere renders with diffuse shading, an
 //! occlusion term and a physical scale bar ([`render`]), multi-aggregate panels at one common
 //! scale, and the paper's plots ([`plot`]: density profiles, filling factor versus projectile
 //! mass, transition layer, toothing) as PNG or SVG. A render also comes as vector shapes

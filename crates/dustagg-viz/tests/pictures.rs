@@ -1,4 +1,4 @@
-//! Pixel facts of tiny renders (1, 2, 13 monomers) and the validity of every plot (issue 6).
+//! Pixel facts of tiny renders (1, 2, 13 monomers) and the validity of every plot.
 
 use dustagg_viz::plot::input::{parse_report, Table};
 use dustagg_viz::plot::{

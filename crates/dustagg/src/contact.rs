@@ -1,6 +1,6 @@
-//! The contact network of an aggregate: the invariants of exact hit-and-stick (DESIGN section
-//! 2): every monomer touches another at distance 2, no pair is closer, and the aggregate is one
-//! connected body.
+//! The contact network of an aggregate: the invariants of exact hit-and-stick (paper
+//! `ch2-methods`): every monomer touches another at distance 2, no pair is closer, and the
+//! aggregate is one connected body.
 
 use crate::grid::{GridFull, SpatialGrid};
 use crate::math::{Point, Real, CONTACT_DISTANCE};

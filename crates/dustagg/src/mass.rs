@@ -18,6 +18,11 @@ pub const MONOMER_OWN_INERTIA: f64 = 0.4;
 
 /// Sum of the positions, by chunks in a fixed order.
 pub fn position_sum(positions: &[Point]) -> Point {
+    // One chunk: the same sum without the parallel machinery (small bodies are summed in hot
+    // loops of growth).
+    if positions.len() <= CHUNK {
+        return Point::ZERO + positions.iter().fold(Point::ZERO, |s, p| s + *p);
+    }
     positions
         .par_chunks(CHUNK)
         .map(|chunk| chunk.iter().fold(Point::ZERO, |s, p| s + *p))
@@ -36,17 +41,22 @@ pub fn center_of_mass(positions: &[Point]) -> Point {
 
 /// Sum and largest value of the squared distances of the positions from `center`.
 pub fn squared_distances_from(positions: &[Point], center: Point) -> (f64, f64) {
+    let chunk_sums = |chunk: &[Point]| {
+        chunk.iter().fold((0.0, 0.0), |(sum, max), p| {
+            let d2 = (*p - center).length_squared();
+            (sum + d2, f64::max(max, d2))
+        })
+    };
+    let combine = |(s, m): (f64, f64), (ps, pm): (f64, f64)| (s + ps, f64::max(m, pm));
+    if positions.len() <= CHUNK {
+        return combine((0.0, 0.0), chunk_sums(positions));
+    }
     positions
         .par_chunks(CHUNK)
-        .map(|chunk| {
-            chunk.iter().fold((0.0, 0.0), |(sum, max), p| {
-                let d2 = (*p - center).length_squared();
-                (sum + d2, f64::max(max, d2))
-            })
-        })
+        .map(chunk_sums)
         .collect::<Vec<(f64, f64)>>()
-        .iter()
-        .fold((0.0, 0.0), |(s, m), &(ps, pm)| (s + ps, f64::max(m, pm)))
+        .into_iter()
+        .fold((0.0, 0.0), combine)
 }
 
 /// Radius of gyration about the centre of mass, `sqrt(sum_i |x_i - x_com|^2 / N)` (paper eq.
@@ -61,29 +71,30 @@ pub fn radius_of_gyration(positions: &[Point]) -> f64 {
 
 /// Second moments `sum r r^T` about `center`, as `[xx, yy, zz, xy, xz, yz]`.
 pub fn second_moments_about(positions: &[Point], center: Point) -> [f64; 6] {
-    let partial: Vec<[f64; 6]> = positions
-        .par_chunks(CHUNK)
-        .map(|chunk| {
-            let mut s = [0.0; 6];
-            for p in chunk {
-                let r = *p - center;
-                s[0] += r.x * r.x;
-                s[1] += r.y * r.y;
-                s[2] += r.z * r.z;
-                s[3] += r.x * r.y;
-                s[4] += r.x * r.z;
-                s[5] += r.y * r.z;
-            }
-            s
-        })
-        .collect();
-    let mut s = [0.0; 6];
-    for p in &partial {
+    let chunk_moments = |chunk: &[Point]| {
+        let mut s = [0.0; 6];
+        for p in chunk {
+            let r = *p - center;
+            s[0] += r.x * r.x;
+            s[1] += r.y * r.y;
+            s[2] += r.z * r.z;
+            s[3] += r.x * r.y;
+            s[4] += r.x * r.z;
+            s[5] += r.y * r.z;
+        }
+        s
+    };
+    let add = |mut s: [f64; 6], p: [f64; 6]| {
         for (a, b) in s.iter_mut().zip(p) {
             *a += b;
         }
+        s
+    };
+    if positions.len() <= CHUNK {
+        return add([0.0; 6], chunk_moments(positions));
     }
-    s
+    let partial: Vec<[f64; 6]> = positions.par_chunks(CHUNK).map(chunk_moments).collect();
+    partial.into_iter().fold([0.0; 6], add)
 }
 
 /// Inertia tensor of `n` solid unit spheres whose central second moments are `central`

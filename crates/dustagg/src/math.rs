@@ -45,7 +45,7 @@ pub fn random_point_in_disk<R: Rng + ?Sized>(rng: &mut R, radius: Real) -> (Real
 
 /// Where a trajectory along the unit vector `direction` starts, relative to the centre it is
 /// aimed at: an impact parameter drawn uniformly over a disk of `disk_radius` normal to the
-/// motion, `distance` behind the centre (DESIGN section 2).
+/// motion, `distance` behind the centre.
 pub fn launch_offset<R: Rng + ?Sized>(
     rng: &mut R,
     direction: Vector,

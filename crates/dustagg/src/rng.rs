@@ -1,6 +1,6 @@
 //! Random streams: every random draw of growth event `k` comes from its own stream, seeded by
 //! `(seed, kind, k)`, so results never depend on the order in which events run, on the thread
-//! count, or on a resume (DESIGN section 6).
+//! count, or on a resume.
 
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;

@@ -1,9 +1,9 @@
-//! Invariants of exact hit-and-stick growth (DESIGN section 2) and determinism (section 6).
+//! Invariants of exact hit-and-stick growth (touching pairs at 2 r0, none closer, one body) and determinism.
 
 use dustagg::contact::check_contacts;
 use dustagg::growth::{grow, GrowthMode, GrowthParams};
 
-/// Contact tolerance of DESIGN section 2.
+/// Contact tolerance: touching pairs at 2 r0 within it, no pair closer than 2 r0 less it.
 const TOLERANCE: f64 = 1e-9;
 
 fn grown(mode: GrowthMode, n: u64, seed: u64) -> dustagg::aggregate::Aggregate {

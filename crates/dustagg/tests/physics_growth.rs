@@ -47,7 +47,7 @@ fn bpca_of_256_monomers_has_phi_out_near_004() {
     ignore = "statistical physics test: run with --release"
 )]
 fn bpca_phi_c_is_in_the_published_range_and_drifts_as_its_fractal_dimension_says() {
-    // Literature (Kozasa et al. 1992; Mukai et al. 1992; DESIGN section 7): BPCA phi at the
+    // Literature (Kozasa et al. 1992; Mukai et al. 1992): BPCA phi at the
     // characteristic radius is 0.13-0.15 for large N; we accept 0.12-0.15.
     let mut means = Vec::new();
     for (n, seeds) in [(1_000u64, 24u64), (10_000, 8), (100_000, 3), (1_000_000, 1)] {

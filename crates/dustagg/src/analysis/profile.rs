@@ -106,8 +106,8 @@ fn histogram_chunk(n: usize) -> usize {
     CHUNK.max(n.div_ceil(64))
 }
 
-/// Radial density profile about the centre of mass, with shells out to `r_out` (DESIGN 3;
-/// paper `ch2-pca`, Fig. `density-shells-nr`). `O(N (2 / width + 1))`, parallel, deterministic.
+/// Radial density profile about the centre of mass, with shells out to `r_out` (paper
+/// `ch2-pca`, Fig. `density-shells-nr`). `O(N (2 / width + 1))`, parallel, deterministic.
 pub fn density_profile(
     positions: &[Point],
     bins: ProfileBins,

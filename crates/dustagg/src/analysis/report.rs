@@ -1,4 +1,4 @@
-//! [`StructureReport`]: every structure measure of one aggregate (DESIGN 3, issue 4), ready to be
+//! [`StructureReport`]: every structure measure of one aggregate, ready to be
 //! written as JSON by `dustagg analyze`. Quantities that cannot be computed (a fit with too few
 //! points, a profile that never drops, `r_g = 0`) are `None` (JSON `null`), never NaN.
 

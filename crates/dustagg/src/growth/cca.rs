@@ -24,8 +24,10 @@ use crate::query::{projected_cast, rotating_cast, SPIN_CONTACT_TOLERANCE};
 use crate::rng::{derived_seed, event_stream, trajectory_stream, EventRng, StreamKind};
 use rayon::prelude::*;
 
-/// Monomers of work between two polls of [`Progress::stop_requested`].
-const MONOMERS_PER_POLL: usize = 1 << 17;
+/// Monomers of work between two polls of [`Progress::stop_requested`]: a whole level of a run
+/// of 2^20 monomers, so such runs share out each level at once (about a second at most between
+/// polls).
+const MONOMERS_PER_POLL: usize = 1 << 20;
 
 /// A CCA run in progress: every monomer, the next collision, and the statistics so far.
 pub(crate) struct CcaGrowth {
