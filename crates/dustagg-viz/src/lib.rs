@@ -1,5 +1,5 @@
 //! Pictures of dust aggregates: orthographic sphere renders with diffuse shading, an
-//! occlusion term and a physical scale bar ([`render`]), multi-aggregate panels at one common
+//! occlusion term and a physical scale bar ([`render`](mod@render)), multi-aggregate panels at one common
 //! scale, and the paper's plots ([`plot`]: density profiles, filling factor versus projectile
 //! mass, transition layer, toothing) as PNG or SVG. A render also comes as vector shapes
 //! ([`render::render_with_vector`], [`vector`]): the monomers the raster render shows, one disc

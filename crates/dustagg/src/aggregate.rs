@@ -14,10 +14,18 @@ pub enum AggregateError {
     #[error(
         "{positions} positions but {events} event ids: the arrays must have one entry per monomer"
     )]
-    LengthMismatch { positions: usize, events: usize },
+    LengthMismatch {
+        /// Number of positions.
+        positions: usize,
+        /// Number of event ids.
+        events: usize,
+    },
     /// A coordinate is NaN or infinite.
     #[error("monomer {index} has a non-finite coordinate")]
-    NonFinite { index: usize },
+    NonFinite {
+        /// Index of the first offending monomer.
+        index: usize,
+    },
 }
 
 /// A rigid aggregate of unit spheres; lengths in units of the monomer radius `r0`.

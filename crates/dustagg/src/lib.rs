@@ -5,6 +5,8 @@
 //! library every length is in units of the monomer radius `r0`, so two touching monomers are
 //! exactly 2 apart; physical (cgs) units appear only in the disk model and at the edges.
 
+#![warn(missing_docs)]
+
 pub mod aggregate;
 pub mod analysis;
 pub mod contact;

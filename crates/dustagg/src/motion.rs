@@ -161,9 +161,9 @@ fn cholesky(a: DMat3) -> DMat3 {
 /// Physical scale of the thermal motion, for reports: `kT` and the monomer mass.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ThermalScale {
-    /// Temperature [K] (paper: 300).
+    /// Temperature \[K\] (paper: 300).
     pub temperature_k: Real,
-    /// Monomer radius [cm] (paper: 0.5 um).
+    /// Monomer radius \[cm\] (paper: 0.5 um).
     pub monomer_radius_cm: Real,
     /// Material density [g/cm^3] (paper: silica, 2.65).
     pub density_g_cm3: Real,
@@ -183,7 +183,7 @@ impl ThermalScale {
     /// Boltzmann constant [erg/K] (CODATA 2018, exact).
     const BOLTZMANN_ERG_K: Real = 1.380649e-16;
 
-    /// Monomer mass [g].
+    /// Monomer mass \[g\].
     pub fn monomer_mass_g(&self) -> Real {
         4.0 / 3.0 * std::f64::consts::PI * self.monomer_radius_cm.powi(3) * self.density_g_cm3
     }
@@ -193,7 +193,7 @@ impl ThermalScale {
         (Self::BOLTZMANN_ERG_K * self.temperature_k / self.monomer_mass_g()).sqrt()
     }
 
-    /// The unit of time `r0 / sqrt(kT / m0)` [s].
+    /// The unit of time `r0 / sqrt(kT / m0)` \[s\].
     pub fn time_unit_s(&self) -> Real {
         self.monomer_radius_cm / self.velocity_unit_cm_s()
     }

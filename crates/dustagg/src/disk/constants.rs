@@ -14,38 +14,38 @@ pub const BOLTZMANN_ERG_PER_K: f64 = 1.380_649e-16;
 /// Newton's constant of gravitation `G` [cm^3 g^-1 s^-2] (CODATA 2018: 6.67430e-11 m^3/(kg s^2)).
 pub const GRAVITATIONAL_CONSTANT_CGS: f64 = 6.674_30e-8;
 
-/// Mass of the hydrogen atom `m_H` [g] (CODATA 2018: 1.00782503 u, u = 1.66053907e-24 g).
+/// Mass of the hydrogen atom `m_H` \[g\] (CODATA 2018: 1.00782503 u, u = 1.66053907e-24 g).
 pub const HYDROGEN_MASS_G: f64 = 1.673_533e-24;
 
 // ---------------------------------------------------------------------------------------------
 // Astronomical constants (IAU 2012 resolution B2; IAU 2015 resolution B3).
 // ---------------------------------------------------------------------------------------------
 
-/// Astronomical unit [cm] (IAU 2012 resolution B2, exact: 149 597 870 700 m).
+/// Astronomical unit \[cm\] (IAU 2012 resolution B2, exact: 149 597 870 700 m).
 pub const ASTRONOMICAL_UNIT_CM: f64 = 1.495_978_707e13;
 
-/// Solar mass [g]: the IAU 2015 nominal `GM_sun` = 1.3271244e26 cm^3 s^-2 divided by CODATA
+/// Solar mass \[g\]: the IAU 2015 nominal `GM_sun` = 1.3271244e26 cm^3 s^-2 divided by CODATA
 /// 2018 `G`.
 pub const SOLAR_MASS_G: f64 = 1.327_124_4e26 / GRAVITATIONAL_CONSTANT_CGS;
 
-/// Julian year [s] (IAU: 365.25 days of 86 400 s).
+/// Julian year \[s\] (IAU: 365.25 days of 86 400 s).
 pub const YEAR_S: f64 = 3.155_76e7;
 
 // ---------------------------------------------------------------------------------------------
 // Unit conversions.
 // ---------------------------------------------------------------------------------------------
 
-/// One Angstrom [cm].
+/// One Angstrom \[cm\].
 pub const ANGSTROM_CM: f64 = 1e-8;
 
-/// One micrometre [cm].
+/// One micrometre \[cm\].
 pub const MICROMETRE_CM: f64 = 1e-4;
 
 // ---------------------------------------------------------------------------------------------
 // Gas of the solar nebula.
 // ---------------------------------------------------------------------------------------------
 
-/// Mean molecular weight of the nebular gas (H2 + He, solar composition) [dimensionless]
+/// Mean molecular weight of the nebular gas (H2 + He, solar composition) \[dimensionless\]
 /// (Hayashi 1981, Prog. Theor. Phys. Suppl. 70, 35; Nakagawa et al. 1986, Icarus 67, 375).
 pub const MEAN_MOLECULAR_WEIGHT: f64 = 2.34;
 
@@ -55,7 +55,7 @@ pub const MEAN_MOLECULAR_WEIGHT: f64 = 2.34;
 /// follow from its gas densities.
 pub const H2_CROSS_SECTION_CM2: f64 = 2e-15;
 
-/// Midplane temperature at 1 AU of the minimum-mass solar nebula [K] (Hayashi 1981, eq. 2.3:
+/// Midplane temperature at 1 AU of the minimum-mass solar nebula \[K\] (Hayashi 1981, eq. 2.3:
 /// `T = 280 (r/AU)^(-1/2) K`; the paper's Table `mdot-model` lists 280 K at 1 AU).
 pub const MMSN_TEMPERATURE_1AU_K: f64 = 280.0;
 
@@ -77,7 +77,7 @@ pub const CAPTION_SURFACE_DENSITY_SLOPE: f64 = -1.0;
 /// within 100 AU [in solar masses].
 pub const CAPTION_DISK_MASS_MSUN: f64 = 2.5e-2;
 
-/// Outer radius within which the caption's disk mass is counted [AU].
+/// Outer radius within which the caption's disk mass is counted \[AU\].
 pub const CAPTION_DISK_OUTER_RADIUS_AU: f64 = 100.0;
 
 /// Turbulence strength `alpha` of the paper (`ch2-relevance`, Table `mdot-model`).
@@ -99,12 +99,12 @@ pub const SILICATE_SURFACE_ENERGY_ERG_CM2: f64 = 25.0;
 /// Tielens 1997).
 pub const ICE_SURFACE_ENERGY_ERG_CM2: f64 = 370.0;
 
-/// Critical rolling displacement `xi_crit` [cm]: 8 Angstrom, the value adopted by Dominik &
+/// Critical rolling displacement `xi_crit` \[cm\]: 8 Angstrom, the value adopted by Dominik &
 /// Tielens (1997) and used in later aggregate-collision work (e.g. Wada et al. 2007, ApJ 661,
 /// 320). The paper does not state its value; it only says it is material independent.
 pub const CRITICAL_ROLLING_DISPLACEMENT_DT97_CM: f64 = 8.0 * ANGSTROM_CM;
 
-/// Alternative critical rolling displacement [cm]: 32 Angstrom, from the rolling-friction force
+/// Alternative critical rolling displacement \[cm\]: 32 Angstrom, from the rolling-friction force
 /// measured by Heim et al. (1999, Phys. Rev. Lett. 83, 3328) for micron silica spheres, as
 /// quoted e.g. by Wada et al. (2007).
 pub const CRITICAL_ROLLING_DISPLACEMENT_HEIM99_CM: f64 = 32.0 * ANGSTROM_CM;

@@ -82,7 +82,7 @@ impl DragRegime {
 /// Aggregates of `N` identical monomers: size of the monomers, their material and the area law.
 #[derive(Debug, Clone)]
 pub struct ParticleModel {
-    /// Monomer radius `r0` [cm].
+    /// Monomer radius `r0` \[cm\].
     pub r0_cm: f64,
     /// Bulk density of a monomer [g/cm^3].
     pub rho_bulk_g_cm3: f64,
@@ -122,12 +122,12 @@ impl ParticleModel {
         })
     }
 
-    /// Mass of one monomer `4/3 pi r0^3 rho_0` [g].
+    /// Mass of one monomer `4/3 pi r0^3 rho_0` \[g\].
     pub fn monomer_mass_g(&self) -> f64 {
         4.0 / 3.0 * std::f64::consts::PI * self.r0_cm.powi(3) * self.rho_bulk_g_cm3
     }
 
-    /// Mass of an aggregate of `n` monomers [g].
+    /// Mass of an aggregate of `n` monomers \[g\].
     pub fn mass_g(&self, n: f64) -> f64 {
         n * self.monomer_mass_g()
     }
@@ -141,7 +141,7 @@ impl ParticleModel {
         in_r0_squared * self.r0_cm * self.r0_cm
     }
 
-    /// Radius of the sphere of the same projected area, `sqrt(sigma / pi)` [cm]; for
+    /// Radius of the sphere of the same projected area, `sqrt(sigma / pi)` \[cm\]; for
     /// [`ProjectedArea::FillingFactor`] the outer radius `r0 (N/phi)^(1/3)`.
     pub fn radius_cm(&self, n: f64) -> f64 {
         (self.area_cm2(n) / std::f64::consts::PI).sqrt()
@@ -156,7 +156,7 @@ impl ParticleModel {
         }
     }
 
-    /// Stopping (friction) time `tau_f` [s].
+    /// Stopping (friction) time `tau_f` \[s\].
     ///
     /// Epstein: `tau_f = 3 m / (4 c_s rho_g sigma)` (eq. `tau-f`, as Ormel & Cuzzi 2007 eq. 1).
     /// Stokes: `tau_f = m / (6 pi rho_g nu_m a)` with `nu_m = c_s lambda / 2` and `a` from

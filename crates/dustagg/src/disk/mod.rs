@@ -54,7 +54,7 @@ pub enum DiskError {
     /// The paper's Table `mdot-model` has columns for 1 AU and 10 AU only.
     #[error("the paper's Table mdot-model has presets at 1 AU and 10 AU only (got {au} AU); use the power-law disk for other radii")]
     NoPreset {
-        /// The radius asked for [AU].
+        /// The radius asked for \[AU\].
         au: f64,
     },
 }

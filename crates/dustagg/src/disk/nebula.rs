@@ -26,7 +26,7 @@ pub enum ReynoldsSource {
     /// (`Re ~ alpha`) when alpha changes. Used to follow the paper's Table `mdot-model` value of
     /// `tau_s`, which is ten times the value its own other columns give (see [`TablePreset`]).
     SmallestEddyTime {
-        /// The published smallest-eddy turnover time [s].
+        /// The published smallest-eddy turnover time \[s\].
         tau_s_s: f64,
         /// The alpha with which it was published.
         alpha_table: f64,
@@ -37,15 +37,15 @@ pub enum ReynoldsSource {
 /// derived by the paper's equations.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Nebula {
-    /// Gas temperature `T` [K].
+    /// Gas temperature `T` \[K\].
     pub temperature_k: f64,
     /// Isothermal sound speed `c_s` [cm/s].
     pub sound_speed_cm_s: f64,
     /// Gas mass density `rho_g` [g/cm^3].
     pub rho_gas_g_cm3: f64,
-    /// Mean free path of the gas molecules `lambda` [cm].
+    /// Mean free path of the gas molecules `lambda` \[cm\].
     pub mean_free_path_cm: f64,
-    /// Large-eddy overturn time `tau_L = 1/Omega` [s].
+    /// Large-eddy overturn time `tau_L = 1/Omega` \[s\].
     pub large_eddy_time_s: f64,
     /// Turbulence strength `alpha` (Shakura & Sunyaev 1973).
     pub alpha: f64,
@@ -120,7 +120,7 @@ impl Nebula {
         1.0 / self.large_eddy_time_s
     }
 
-    /// Gas scale height `H_g = c_s / Omega` [cm].
+    /// Gas scale height `H_g = c_s / Omega` \[cm\].
     pub fn scale_height_cm(&self) -> f64 {
         self.sound_speed_cm_s * self.large_eddy_time_s
     }
@@ -148,7 +148,7 @@ impl Nebula {
         }
     }
 
-    /// Smallest-eddy (Kolmogorov) turnover time `tau_s = Re^(-1/2) tau_L` [s] (eq. `tau-s`).
+    /// Smallest-eddy (Kolmogorov) turnover time `tau_s = Re^(-1/2) tau_L` \[s\] (eq. `tau-s`).
     pub fn smallest_eddy_time_s(&self) -> f64 {
         self.large_eddy_time_s / self.reynolds_number().sqrt()
     }
@@ -173,21 +173,21 @@ pub enum TablePreset {
 /// years with the Julian year).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TableValues {
-    /// Radius [AU].
+    /// Radius \[AU\].
     pub r_au: f64,
     /// Gas density [g/cm^3].
     pub rho_gas_g_cm3: f64,
     /// Sound speed [cm/s].
     pub sound_speed_cm_s: f64,
-    /// Mean free path [cm].
+    /// Mean free path \[cm\].
     pub mean_free_path_cm: f64,
-    /// Temperature [K].
+    /// Temperature \[K\].
     pub temperature_k: f64,
-    /// Large-eddy overturn time `tau_L = 1/Omega` [s].
+    /// Large-eddy overturn time `tau_L = 1/Omega` \[s\].
     pub large_eddy_time_s: f64,
     /// Turbulence strength.
     pub alpha: f64,
-    /// Smallest-eddy turnover time [s].
+    /// Smallest-eddy turnover time \[s\].
     pub smallest_eddy_time_s: f64,
 }
 
@@ -271,11 +271,11 @@ pub struct PowerLawDisk {
     pub surface_density_1au_g_cm2: f64,
     /// Radial slope `p` of the surface density.
     pub surface_density_slope: f64,
-    /// Midplane temperature at 1 AU [K].
+    /// Midplane temperature at 1 AU \[K\].
     pub temperature_1au_k: f64,
     /// Radial slope `q` of the temperature.
     pub temperature_slope: f64,
-    /// Mass of the star [g].
+    /// Mass of the star \[g\].
     pub stellar_mass_g: f64,
     /// Mean molecular weight of the gas.
     pub mean_molecular_weight: f64,
@@ -315,7 +315,7 @@ impl PowerLawDisk {
         disk
     }
 
-    /// Disk mass within `r_out_au` [g].
+    /// Disk mass within `r_out_au` \[g\].
     pub fn disk_mass_g(&self, r_out_au: f64) -> f64 {
         let exponent = 2.0 + self.surface_density_slope;
         let au2 = ASTRONOMICAL_UNIT_CM * ASTRONOMICAL_UNIT_CM;

@@ -26,7 +26,7 @@ pub struct RestructuringModel {
     pub velocity: VelocityModel,
     /// Surface energy `gamma` of the contacts [erg/cm^2].
     pub surface_energy_erg_cm2: f64,
-    /// Critical rolling displacement `xi_crit` [cm].
+    /// Critical rolling displacement `xi_crit` \[cm\].
     pub critical_displacement_cm: f64,
     /// Reduced radius of a contact in units of `r0` (`0.5` for two equal monomers).
     pub reduced_radius_in_r0: f64,
@@ -41,9 +41,9 @@ pub struct ThresholdPoint {
     pub n_target: f64,
     /// Largest `E / E_threshold` over projectiles of 1 to `n_target` monomers.
     pub max_energy_ratio: f64,
-    /// Projectile mass [monomers] at which that largest ratio is reached.
+    /// Projectile mass \[monomers\] at which that largest ratio is reached.
     pub n_projectile_at_max: f64,
-    /// Projectile masses [monomers] at which `E = E_threshold`, with `true` where the energy
+    /// Projectile masses \[monomers\] at which `E = E_threshold`, with `true` where the energy
     /// grows with the projectile mass there (it decreases towards smaller projectiles).
     pub crossings: Vec<(f64, bool)>,
 }
@@ -89,7 +89,7 @@ impl RestructuringModel {
         Ok(())
     }
 
-    /// Rolling energy `E_roll = 6 pi^2 gamma R xi_crit` [erg] (eq. `Erol`).
+    /// Rolling energy `E_roll = 6 pi^2 gamma R xi_crit` \[erg\] (eq. `Erol`).
     pub fn rolling_energy_erg(&self) -> f64 {
         6.0 * std::f64::consts::PI.powi(2)
             * self.surface_energy_erg_cm2
@@ -98,12 +98,12 @@ impl RestructuringModel {
             * self.critical_displacement_cm
     }
 
-    /// Threshold energy `5 E_roll` [erg].
+    /// Threshold energy `5 E_roll` \[erg\].
     pub fn threshold_energy_erg(&self) -> f64 {
         self.threshold_in_rolling_energies * self.rolling_energy_erg()
     }
 
-    /// Impact energy `mu dv^2 / 2` [erg] of aggregates of `n_projectile` and `n_target`
+    /// Impact energy `mu dv^2 / 2` \[erg\] of aggregates of `n_projectile` and `n_target`
     /// monomers.
     pub fn impact_energy_erg(&self, nebula: &Nebula, n_projectile: f64, n_target: f64) -> f64 {
         let velocity =
@@ -178,7 +178,7 @@ impl RestructuringModel {
         }
     }
 
-    /// The smallest target [monomers] below `n_max` that some projectile no heavier than itself
+    /// The smallest target \[monomers\] below `n_max` that some projectile no heavier than itself
     /// can restructure (`max E >= 5 E_roll`), or `None`: "can grow to about N_t before any
     /// restructuring can occur".
     pub fn onset_target(&self, nebula: &Nebula, n_max: f64) -> Option<f64> {

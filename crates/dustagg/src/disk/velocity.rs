@@ -127,9 +127,9 @@ pub fn turbulent_cm_s(nebula: &Nebula, st1: f64, st2: f64, mode: StokesStar) -> 
 /// Everything about the relative motion of one pair.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RelativeVelocity {
-    /// Masses [g].
+    /// Masses \[g\].
     pub mass_g: [f64; 2],
-    /// Stopping times [s].
+    /// Stopping times \[s\].
     pub stopping_time_s: [f64; 2],
     /// Stokes numbers.
     pub stokes_number: [f64; 2],

@@ -7,7 +7,7 @@
 //! # The walk
 //!
 //! The walker is the projectile's centre of mass; without rotation the projectile keeps one
-//! random orientation ([`arrive_spinning`] turns both bodies). Every step is a rigid
+//! random orientation (`arrive_spinning` turns both bodies). Every step is a rigid
 //! cast of length `L` against the fixed target ([`sphere_cast`] per member against the target's
 //! [`SpatialGrid`]), so the contact geometry is exactly that of ballistic growth: the first
 //! contact sticks, at distance 2 within rounding, and nothing ever overlaps. A step whose swept

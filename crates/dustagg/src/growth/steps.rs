@@ -26,9 +26,9 @@ pub struct BrownianWalk {
 pub struct GasDrag {
     /// Gas density [g/cm^3].
     pub gas_density_g_cm3: Real,
-    /// Gas temperature [K].
+    /// Gas temperature \[K\].
     pub temperature_k: Real,
-    /// Monomer radius [um] (the paper: 0.5).
+    /// Monomer radius \[um\] (the paper: 0.5).
     pub r0_um: Real,
 }
 
@@ -37,7 +37,7 @@ pub struct GasDrag {
 pub struct DragBody {
     /// Monomers.
     pub monomers: Real,
-    /// Radius of gyration [r0].
+    /// Radius of gyration \[r0\].
     pub radius_of_gyration: Real,
 }
 
