@@ -141,8 +141,8 @@ fn small_mean_free_path_gives_dlca() {
 /// quotes for CCA with rotation (`ch2-methods`, after Krause & Blum 2004 and Paszun & Dominik
 /// 2006; the latter find rotation matters little on ballistic trajectories and produces
 /// elongated aggregates once the stopping length is below the aggregate size). "About 1.5"
-/// is read as 1.45-1.55, widened by three standard errors as above (measured: 1.546 +- 0.027
-/// at N = 1024 over these 12 seeds, 1.544 +- 0.021 at N = 4096 over 8).
+/// is read as 1.45-1.55, widened by three standard errors as above (measured: 1.567 +- 0.035
+/// at N = 1024 over these 12 seeds, against 1.740 +- 0.022 without rotation).
 #[test]
 #[cfg_attr(
     debug_assertions,
