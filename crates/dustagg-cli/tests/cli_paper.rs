@@ -21,7 +21,7 @@ const FIGURES: [&str; 10] = [
     "rel-vel",
 ];
 
-/// Claims the issue names explicitly; each must be a row.
+/// Claims that the reproduction must always report; each must be a row.
 const CLAIMS: [&str; 12] = [
     "pca-projectile-phi-256",
     "pca-core-phi-128",

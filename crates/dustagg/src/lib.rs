@@ -4,6 +4,20 @@
 //! hierarchical coagulation" (built on Paszun & Dominik 2006, Icarus 182, 274). Inside the
 //! library every length is in units of the monomer radius `r0`, so two touching monomers are
 //! exactly 2 apart; physical (cgs) units appear only in the disk model and at the edges.
+//!
+//! A run is described by [`GrowthParams`] (the fields of a run file) and grown by [`grow`], or
+//! stepped as a [`Growth`] that can be snapshotted into a [`Checkpoint`] and resumed bit for
+//! bit. [`analysis`] measures the structure of the [`Aggregate`], and [`io`] reads and writes
+//! aggregates and checkpoints.
+//!
+//! ```
+//! use dustagg::{grow, GrowthMode, GrowthParams};
+//!
+//! let grown = grow(&GrowthParams::new(GrowthMode::Pca, 200, 1)).unwrap();
+//! assert_eq!(grown.aggregate.len(), 200);
+//! let phi = grown.aggregate.filling_factor_outer();
+//! assert!(phi > 0.0 && phi < 1.0);
+//! ```
 
 #![warn(missing_docs)]
 

@@ -163,6 +163,14 @@ fn a_stopped_run_can_be_snapshotted_and_finished_later() {
     }
 }
 
+/// A run can move between threads (a binding may hold it across calls).
+#[test]
+fn a_run_is_send() {
+    fn send<T: Send>() {}
+    send::<Growth>();
+    send::<dustagg::growth::Checkpoint>();
+}
+
 #[test]
 fn every_entry_point_validates() {
     let cca_not_a_power = GrowthParams::new(GrowthMode::Cca, 1000, 1);
