@@ -22,6 +22,9 @@ pub fn flag_of_field(field: &str) -> Option<&'static str> {
         "gas_density_g_cm3" => "--gas-density",
         "temperature_k" => "--temperature",
         "r0_um" => "--monomer-radius-um",
+        "threads" => "--threads",
+        "output" => "--output",
+        "checkpoint_every" => "--checkpoint-every",
         _ => return None,
     })
 }

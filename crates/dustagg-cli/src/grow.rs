@@ -4,9 +4,7 @@
 use crate::{progress::Bar, run_file};
 use anyhow::{bail, Context};
 use clap::{Args, ValueEnum};
-use dustagg::growth::{
-    Advanced, GasDrag, Growth, GrowthMode, GrowthParams, ProjectileKind, TrajectoryKind,
-};
+use dustagg::growth::{Advanced, Growth, GrowthMode, GrowthParams, RunFile};
 use dustagg::io::{
     check_destination, checkpoint_path, read_checkpoint, read_npz, write_checkpoint, write_npz,
     AggregateFile, Overwrite,
@@ -122,55 +120,46 @@ pub struct GrowArgs {
     pub resume: bool,
 }
 
-/// The gas of a Brownian run whose step lengths follow from the drag law: density and
-/// temperature together, the monomer radius defaulting to the paper's 0.5 um.
-fn gas_from(args: &GrowArgs, file: &run_file::RunFile) -> anyhow::Result<Option<GasDrag>> {
-    let density = args.gas_density.or(file.gas_density_g_cm3);
-    let temperature = args.temperature.or(file.temperature_k);
-    let r0_um = args.monomer_radius_um.or(file.r0_um);
-    match (density, temperature) {
-        (Some(gas_density_g_cm3), Some(temperature_k)) => Ok(Some(GasDrag {
-            gas_density_g_cm3,
-            temperature_k,
-            r0_um: r0_um.unwrap_or(DEFAULT_R0_UM),
-        })),
-        (None, None) if r0_um.is_some() => {
-            bail!("monomer_radius_um applies to a gas only; give --gas-density and --temperature or leave it out")
-        }
-        (None, None) => Ok(None),
-        (Some(_), None) => {
-            bail!("--gas-density needs --temperature K (temperature_k in a run file)")
-        }
-        (None, Some(_)) => {
-            bail!("--temperature needs --gas-density G (gas_density_g_cm3 in a run file)")
-        }
-    }
-}
-
-/// Monomer radius of the drag law by default: the paper's 1 um diameter.
-const DEFAULT_R0_UM: f64 = 0.5;
-
-fn mode_from_name(name: &str) -> anyhow::Result<GrowthMode> {
-    GrowthMode::from_name(name).ok_or_else(|| {
-        anyhow::anyhow!("mode = {name:?} is unknown; use \"pca\", \"cca\" or \"hierarchical\"")
-    })
-}
-
-/// Ballistic is the default and is stored as no field, so that the same run always has the
-/// same parameters.
-fn trajectory_from_name(name: &str) -> anyhow::Result<Option<TrajectoryKind>> {
-    match name {
-        "ballistic" => Ok(None),
-        "brownian" => Ok(Some(TrajectoryKind::Brownian)),
-        other => bail!("trajectory = {other:?} is unknown; use \"ballistic\" or \"brownian\""),
-    }
-}
-
-fn projectile_from_name(name: &str) -> anyhow::Result<ProjectileKind> {
-    match name {
-        "pca" => Ok(ProjectileKind::Pca),
-        "cca" => Ok(ProjectileKind::Cca),
-        other => bail!("projectile = {other:?} is unknown; use \"pca\" or \"cca\""),
+/// The flags as a run file (given flags only), to be laid over the run file's fields.
+fn flags_as_run_file(args: &GrowArgs) -> RunFile {
+    RunFile {
+        mode: args.mode.map(|m| {
+            match m {
+                ModeArg::Pca => "pca",
+                ModeArg::Cca => "cca",
+                ModeArg::Hierarchical => "hierarchical",
+            }
+            .to_string()
+        }),
+        n: args.n,
+        seed: args.seed,
+        threads: args.threads,
+        output: args.output.clone(),
+        projectile: args.projectile.map(|p| {
+            match p {
+                ProjectileArg::Pca => "pca",
+                ProjectileArg::Cca => "cca",
+            }
+            .to_string()
+        }),
+        projectile_size: args.projectile_size,
+        projectiles: args.projectiles,
+        pool: args.pool,
+        rotation: args.rotation.then_some(true),
+        projectile_rotation: args.projectile_rotation.then_some(true),
+        target_spin: args.no_target_spin.then_some(false),
+        trajectory: args.trajectory.map(|t| {
+            match t {
+                TrajectoryArg::Ballistic => "ballistic",
+                TrajectoryArg::Brownian => "brownian",
+            }
+            .to_string()
+        }),
+        mean_free_path: args.mean_free_path,
+        gas_density_g_cm3: args.gas_density,
+        temperature_k: args.temperature,
+        r0_um: args.monomer_radius_um,
+        checkpoint_every: args.checkpoint_every,
     }
 }
 
@@ -180,60 +169,17 @@ pub fn run(args: GrowArgs) -> anyhow::Result<()> {
         args.run_file.is_none() && args.mode.is_none() && args.n.is_none() && args.output.is_none();
     let file = match &args.run_file {
         Some(path) => run_file::read(path)?,
-        None => run_file::RunFile::default(),
+        None => RunFile::default(),
     };
-    let mode = match (args.mode, &file.mode) {
-        (Some(ModeArg::Pca), _) => GrowthMode::Pca,
-        (Some(ModeArg::Cca), _) => GrowthMode::Cca,
-        (Some(ModeArg::Hierarchical), _) => GrowthMode::Hierarchical,
-        (None, Some(name)) => mode_from_name(name)?,
-        (None, None) if embedded_default => default_run().mode,
-        (None, None) => {
-            bail!("no growth mode: give --mode pca|cca|hierarchical or `mode` in the run file")
-        }
-    };
-    let projectile = match (args.projectile, &file.projectile) {
-        (Some(ProjectileArg::Pca), _) => Some(ProjectileKind::Pca),
-        (Some(ProjectileArg::Cca), _) => Some(ProjectileKind::Cca),
-        (None, Some(name)) => Some(projectile_from_name(name)?),
-        (None, None) => None,
-    };
-    let trajectory = match (args.trajectory, &file.trajectory) {
-        (Some(TrajectoryArg::Ballistic), _) => None,
-        (Some(TrajectoryArg::Brownian), _) => Some(TrajectoryKind::Brownian),
-        (None, Some(name)) => trajectory_from_name(name)?,
-        (None, None) => None,
-    };
-    let mut params = GrowthParams {
-        mode,
-        n: args.n.or(file.n),
-        seed: args.seed.or(file.seed).unwrap_or(default_run().seed),
-        projectile,
-        projectile_size: args.projectile_size.or(file.projectile_size),
-        projectiles: args.projectiles.or(file.projectiles),
-        pool: args.pool.or(file.pool),
-        rotation: (args.rotation || file.rotation == Some(true)).then_some(true),
-        projectile_rotation: (args.projectile_rotation || file.projectile_rotation == Some(true))
-            .then_some(true),
-        // Both bodies spinning is the default and is stored as no field.
-        target_spin: (args.no_target_spin || file.target_spin == Some(false)).then_some(false),
-        trajectory,
-        mean_free_path: args.mean_free_path.or(file.mean_free_path),
-        gas: gas_from(&args, &file)?,
-    };
-    if embedded_default && params.n.is_none() {
-        params.n = default_run().n;
+    let mut file = flags_as_run_file(&args).or(file);
+    if embedded_default {
+        let default = default_run();
+        file.mode = Some(default.mode.name().to_string());
+        file.n = default.n;
     }
-    params.validate()?;
-    let threads = args.threads.or(file.threads);
-    if threads == Some(0) {
-        bail!("threads = 0: give at least one thread, or leave it out to use all cores");
-    }
-    let checkpoint_every = args.checkpoint_every.or(file.checkpoint_every);
-    if checkpoint_every == Some(0) {
-        bail!("checkpoint_every = 0: give a number of events >= 1");
-    }
-    let output = match args.output.or(file.output) {
+    let params = file.params()?;
+    let (threads, checkpoint_every) = (file.threads, file.checkpoint_every);
+    let output = match file.output {
         Some(path) => path,
         None if embedded_default => PathBuf::from(DEFAULT_OUTPUT),
         None => bail!("no output file: give -o FILE.npz or `output` in the run file"),
@@ -296,7 +242,7 @@ pub fn run(args: GrowArgs) -> anyhow::Result<()> {
             .context("cannot start worker threads")?;
     }
 
-    let bar = Bar::new(&format!("{} n={}", mode.name(), params.final_size()));
+    let bar = Bar::new(&format!("{} n={}", params.mode.name(), params.final_size()));
     let mut growth = match resume {
         Some(growth) => growth,
         None => Growth::start(&params)?,

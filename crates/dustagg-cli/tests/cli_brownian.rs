@@ -182,7 +182,7 @@ fn bad_brownian_input_is_one_line_exit_two_and_writes_nothing() {
         (vec!["--trajectory", "levy"], "--trajectory"),
         (
             vec!["--trajectory", "brownian", "--gas-density", "1e-6"],
-            "--gas-density needs --temperature",
+            "gas_density_g_cm3 needs temperature_k",
         ),
         (
             vec!["--gas-density", "1e-6", "--temperature", "300"],

@@ -20,6 +20,7 @@
 //! | `cca`, `sequential` | the two engines: CCA levels; one projectile per event |
 //! | `hierarchical` | projectiles built by the engines, fresh or pooled; the run's engine |
 //! | `run` | [`Growth`], [`Checkpoint`], [`Grown`], [`grow`] |
+//! | [`run_file`] | [`RunFile`]: a run written down in TOML, read into [`GrowthParams`] |
 
 mod body;
 pub mod brownian;
@@ -28,6 +29,7 @@ mod hierarchical;
 mod params;
 mod progress;
 mod run;
+pub mod run_file;
 mod sequential;
 mod steps;
 mod target;
@@ -42,5 +44,6 @@ pub use params::{
 };
 pub use progress::{Advanced, GrowthStats, NoProgress, Progress, StopFlag};
 pub use run::{grow, grow_with, Checkpoint, Grown, Growth};
+pub use run_file::{RunFile, RunFileError};
 pub use steps::{drag_body, BrownianSteps, BrownianWalk, DragBody, GasDrag};
 pub use target::TargetBookkeeping;

@@ -181,6 +181,33 @@ pub enum GrowthError {
         /// The value given.
         value: f64,
     },
+    // --- run files (growth::run_file) ---
+    /// No growth mode.
+    #[error("no growth mode: give mode = \"pca\", \"cca\" or \"hierarchical\"")]
+    NoMode,
+    /// A name that is not one of its field's choices.
+    #[error("{field} = {value:?} is unknown; use {choices}")]
+    UnknownName {
+        /// The field at fault.
+        field: &'static str,
+        /// The name given.
+        value: String,
+        /// The names it may take.
+        choices: String,
+    },
+    /// Half of the gas.
+    #[error("{given} needs {missing}: the drag law's gas takes both, or leave both out")]
+    GasIncomplete {
+        /// The field given.
+        given: &'static str,
+        /// The field missing.
+        missing: &'static str,
+    },
+    /// A monomer radius without a gas.
+    #[error(
+        "r0_um applies to a gas only; give gas_density_g_cm3 and temperature_k or leave it out"
+    )]
+    MonomerRadiusWithoutGas,
     // --- runs in progress (growth::run) ---
     /// `finish` before the last event.
     #[error(
@@ -217,6 +244,10 @@ impl GrowthError {
             GrowthError::TwoStepLengths | GrowthError::GasNotBrownian => Some("gas_density_g_cm3"),
             GrowthError::BadGas { .. } => Some("gas_density_g_cm3"),
             GrowthError::TargetSpinWithoutRotation => Some("target_spin"),
+            GrowthError::NoMode => Some("mode"),
+            GrowthError::UnknownName { field, .. } => Some(field),
+            GrowthError::GasIncomplete { missing, .. } => Some(missing),
+            GrowthError::MonomerRadiusWithoutGas => Some("r0_um"),
             GrowthError::Unfinished { .. } | GrowthError::BadCheckpoint { .. } => None,
         }
     }
