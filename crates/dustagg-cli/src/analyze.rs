@@ -3,11 +3,8 @@
 
 use anyhow::{bail, Context};
 use clap::Args;
-use dustagg::analysis::{
-    halving_stages, projectile_measures, structure_report, transition_at_stages,
-    CrossSectionOptions, FractalMethod, ProfileBins, ReportOptions, TransitionOptions,
-};
-use dustagg::growth::{regenerate_projectiles, GrowthParams, ProjectileKind};
+use dustagg::analysis::ProfileBins;
+use dustagg::file_report::{file_report, FileReportOptions};
 use dustagg::io::{check_destination, read_aggregate, write_atomically, Overwrite};
 use serde_json::json;
 use std::io::Write;
@@ -68,65 +65,17 @@ pub fn run(args: AnalyzeArgs) -> anyhow::Result<()> {
         (None, None) => ProfileBins::Absolute(1.0),
     };
     let file = read_aggregate(&args.file)?;
-    let a = &file.aggregate;
-    let params: Option<GrowthParams> = file.metadata.parameters;
-    let fractal = params
-        .as_ref()
-        .map_or_else(FractalMethod::default, |p| FractalMethod::for_mode(p.mode));
-    let options = ReportOptions {
+    let options = FileReportOptions {
         bins,
-        fractal,
-        transition: TransitionOptions::default(),
-        cross_section: (args.orientations > 0).then(|| CrossSectionOptions {
-            orientations: args.orientations,
-            ..CrossSectionOptions::default()
-        }),
+        orientations: args.orientations,
+        stages: args.stages,
+        tooth_samples: args.tooth_samples,
     };
-    let context = || args.file.display().to_string();
-    let report = structure_report(a.positions(), a.events(), &options).with_context(context)?;
-    let mut json = serde_json::to_value(&report)?;
+    let full = file_report(&file, &options).with_context(|| args.file.display().to_string())?;
+    let report = &full.structure;
+    // Through a JSON value, so that the keys come out sorted as before.
+    let mut json = serde_json::to_value(&full)?;
     json["file"] = json!(args.file.display().to_string());
-    json["mode"] = json!(file.metadata.mode_name());
-    json["seed"] = json!(file.metadata.seed);
-    json["parameters"] = json!(file.metadata.parameters);
-
-    let stages = halving_stages(a.events(), args.stages);
-    let layers = transition_at_stages(a.positions(), &stages, bins, &TransitionOptions::default())
-        .with_context(context)?;
-    json["transition_stages"] = layers
-        .iter()
-        .map(|s| {
-            json!({
-                "n": s.n,
-                "r_tr_over_r_out": s.layer.map(|l| l.thickness_over_r_out),
-                "v_tr_over_v": s.layer.map(|l| l.volume_fraction),
-                "r_tr_over_r_out_low": s.layer.map(|l| l.thickness_over_r_out_low),
-                "r_tr_over_r_out_high": s.layer.map(|l| l.thickness_over_r_out_high),
-            })
-        })
-        .collect();
-
-    // Hierarchical files: regenerate a sample of the run's own projectiles (exactly, from the
-    // seed) for the projectile filling factor and the toothing radius (ch2-tooth).
-    if let Some(sample) = params
-        .as_ref()
-        .and_then(|p| regenerate_projectiles(p, args.tooth_samples))
-    {
-        let cca = sample.kind == ProjectileKind::Cca;
-        let measures =
-            projectile_measures(&sample.members, cca, report.phi_core).with_context(context)?;
-        json["phi_p"] = json!(measures.phi_p);
-        json["projectile_kind"] = json!(sample.kind.name());
-        json["projectile_r_out"] = json!(measures.r_out);
-        if !measures.df_each.is_empty() {
-            let n = measures.df_each.len() as f64;
-            json["projectile_df_blocks"] = json!(measures.df_each.iter().sum::<f64>() / n);
-        }
-        if let Some(tooth) = measures.tooth {
-            json["r_tooth"] = json!(tooth.r_tooth);
-            json["r_tooth_over_r_out"] = json!(tooth.r_tooth_over_r_out);
-        }
-    }
 
     if let Some(path) = &args.profile {
         write_atomically(path, overwrite, |w| {

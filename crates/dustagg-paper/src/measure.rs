@@ -6,10 +6,10 @@
 use crate::experiments::Experiment;
 use crate::PaperError;
 use dustagg::analysis::{
-    halving_stages, projectile_measures, structure_report, transition_at_stages, FractalMethod,
-    ProfileBins, ReportOptions, StructureReport, TransitionOptions,
+    halving_stages, structure_report, transition_at_stages, FractalMethod, ProfileBins,
+    ReportOptions, StructureReport, TransitionOptions,
 };
-use dustagg::growth::{regenerate_projectiles, ProjectileKind};
+use dustagg::file_report::run_projectile_measures;
 use dustagg::io::{read_npz, write_atomically, Overwrite};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -114,17 +114,9 @@ pub(crate) fn measure_or_reuse(
     };
     let report = structure_report(a.positions(), a.events(), &options).map_err(analysis)?;
     // Regenerated exactly from the run's seed: the file stores only the target.
-    let projectile = match regenerate_projectiles(&params, samples) {
-        Some(sample) => Some(
-            projectile_measures(
-                &sample.members,
-                sample.kind == ProjectileKind::Cca,
-                report.phi_core,
-            )
-            .map_err(analysis)?,
-        ),
-        None => None,
-    };
+    let projectile = run_projectile_measures(&params, samples, report.phi_core)
+        .map_err(analysis)?
+        .map(|(_, measures)| measures);
     let (phi_p, phi_p_err) = match &projectile {
         Some(p) => (p.phi_p, standard_error(&p.phi_each)),
         None => (1.0, 0.0),
