@@ -1,0 +1,6 @@
+from typing import Any, Dict
+
+import numpy.typing as npt
+
+def summary(au: float = ...) -> Dict[str, Any]: ...
+def pair(n1: npt.ArrayLike, n2: npt.ArrayLike, au: float = ..., r0_um: float = ..., phi: float = ..., rho_bulk: float = ...) -> Dict[str, Any]: ...
