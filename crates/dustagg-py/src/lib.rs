@@ -59,7 +59,8 @@ fn positions_of<'a>(array: &'a PyReadonlyArray2<'_, f64>) -> PyResult<&'a [Point
     let flat = array
         .as_slice()
         .map_err(|_| error("positions must be a C-contiguous array (numpy.ascontiguousarray)"))?;
-    Ok(bytemuck::cast_slice(flat))
+    bytemuck::try_cast_slice(flat)
+        .map_err(|_| error("positions must be an aligned float64 array (numpy.array(positions))"))
 }
 
 /// An aggregate file from arrays and metadata JSON (copies the arrays).

@@ -162,3 +162,13 @@ def test_export_render_and_disk(tmp_path):
     assert one["dv_total"] > 0
     many = dustagg.disk.pair(np.array([1e3, 1e6]), 10)
     assert many["dv_total"].shape == (2,) and many["dv_total"][1] == one["dv_total"]
+
+
+def test_positions_in_any_layout_are_accepted():
+    a = dustagg.grow(mode="pca", n=300, seed=3)
+    fortran = np.asfortranarray(a.positions)
+    raw = np.zeros(a.positions.nbytes + 1, dtype=np.uint8)[1:].view(np.float64).reshape(-1, 3)
+    raw[:] = a.positions
+    for layout in (fortran, raw, a.positions.tolist()):
+        b = dustagg.Aggregate.from_positions(layout)
+        assert b.r_g == a.r_g and b.phi_out == a.phi_out

@@ -62,13 +62,13 @@ class Aggregate:
     def from_positions(cls, positions, events=None) -> "Aggregate":
         """An aggregate made elsewhere, from an (N, 3) array of monomer centres in units of
         the monomer radius (events default to 0, 1, 2, ...)."""
-        positions = np.ascontiguousarray(positions, dtype=np.float64)
+        positions = np.require(positions, dtype=np.float64, requirements=["C", "A"])
         if positions.ndim != 2 or positions.shape[1] != 3:
             raise Error(f"positions have shape {positions.shape}; give an (N, 3) array in r0")
         n = positions.shape[0]
         if events is None:
             events = np.arange(n, dtype=np.uint64)
-        events = np.ascontiguousarray(events, dtype=np.uint64)
+        events = np.require(events, dtype=np.uint64, requirements=["C", "A"])
         meta = json.loads(_empty_meta(n))
         return cls(positions, events, meta)
 
@@ -76,8 +76,9 @@ class Aggregate:
         return json.dumps(self.meta)
 
     def _arrays(self):
-        return (np.ascontiguousarray(self.positions, dtype=np.float64),
-                np.ascontiguousarray(self.events, dtype=np.uint64))
+        # C-contiguous and aligned, as the library reads them (no copy when they already are).
+        return (np.require(self.positions, dtype=np.float64, requirements=["C", "A"]),
+                np.require(self.events, dtype=np.uint64, requirements=["C", "A"]))
 
     @property
     def n(self) -> int:
