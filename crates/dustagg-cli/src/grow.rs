@@ -120,41 +120,27 @@ pub struct GrowArgs {
     pub resume: bool,
 }
 
+/// The run-file name of a flag's value (the flag values are the run-file names).
+fn value_name(value: impl ValueEnum) -> Option<String> {
+    value.to_possible_value().map(|v| v.get_name().to_string())
+}
+
 /// The flags as a run file (given flags only), to be laid over the run file's fields.
 fn flags_as_run_file(args: &GrowArgs) -> RunFile {
     RunFile {
-        mode: args.mode.map(|m| {
-            match m {
-                ModeArg::Pca => "pca",
-                ModeArg::Cca => "cca",
-                ModeArg::Hierarchical => "hierarchical",
-            }
-            .to_string()
-        }),
+        mode: args.mode.and_then(value_name),
         n: args.n,
         seed: args.seed,
         threads: args.threads,
         output: args.output.clone(),
-        projectile: args.projectile.map(|p| {
-            match p {
-                ProjectileArg::Pca => "pca",
-                ProjectileArg::Cca => "cca",
-            }
-            .to_string()
-        }),
+        projectile: args.projectile.and_then(value_name),
         projectile_size: args.projectile_size,
         projectiles: args.projectiles,
         pool: args.pool,
         rotation: args.rotation.then_some(true),
         projectile_rotation: args.projectile_rotation.then_some(true),
         target_spin: args.no_target_spin.then_some(false),
-        trajectory: args.trajectory.map(|t| {
-            match t {
-                TrajectoryArg::Ballistic => "ballistic",
-                TrajectoryArg::Brownian => "brownian",
-            }
-            .to_string()
-        }),
+        trajectory: args.trajectory.and_then(value_name),
         mean_free_path: args.mean_free_path,
         gas_density_g_cm3: args.gas_density,
         temperature_k: args.temperature,

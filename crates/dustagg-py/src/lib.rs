@@ -153,17 +153,18 @@ struct PyGrowth {
     pool: Option<rayon::ThreadPool>,
 }
 
+/// What a finished run says to any further call.
+fn finished() -> PyErr {
+    error("the run was finished; start or resume another")
+}
+
 impl PyGrowth {
     fn growth(&mut self) -> PyResult<&mut Growth> {
-        self.inner
-            .as_mut()
-            .ok_or_else(|| error("the run was finished; start or resume another"))
+        self.inner.as_mut().ok_or_else(finished)
     }
 
     fn get(&self) -> PyResult<&Growth> {
-        self.inner
-            .as_ref()
-            .ok_or_else(|| error("the run was finished; start or resume another"))
+        self.inner.as_ref().ok_or_else(finished)
     }
 }
 
@@ -262,10 +263,7 @@ impl PyGrowth {
 
     /// The finished run as (positions, events, metadata JSON); the run is used up.
     fn finish<'py>(&mut self, py: Python<'py>) -> PyResult<Parts<'py>> {
-        let growth = self
-            .inner
-            .take()
-            .ok_or_else(|| error("the run was finished; start or resume another"))?;
+        let growth = self.inner.take().ok_or_else(finished)?;
         if !growth.is_finished() {
             let e = dustagg::GrowthError::Unfinished {
                 next_event: growth.next_event(),

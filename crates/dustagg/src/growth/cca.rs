@@ -29,12 +29,31 @@ use rayon::prelude::*;
 /// polls).
 const MONOMERS_PER_POLL: usize = 1 << 20;
 
+/// A CCA run: `2^levels` monomers, the seed of every stream, whether both clusters of a
+/// collision spin, and the Brownian steps if the clusters meet by random walks.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct CcaRun {
+    pub levels: u32,
+    pub seed: u64,
+    pub rotation: bool,
+    pub walk: Option<BrownianSteps>,
+}
+
+impl CcaRun {
+    /// The CCA run `params` describe (`params` valid, mode CCA).
+    pub(crate) fn of(params: &super::GrowthParams) -> Self {
+        Self {
+            levels: params.n.unwrap_or(1).trailing_zeros(),
+            seed: params.seed,
+            rotation: params.rotation == Some(true),
+            walk: params.brownian_walk(),
+        }
+    }
+}
+
 /// A CCA run in progress: every monomer, the next collision, and the statistics so far.
 pub(crate) struct CcaGrowth {
-    levels: u32,
-    seed: u64,
-    rotation: bool,
-    walk: Option<BrownianSteps>,
+    run: CcaRun,
     positions: Vec<Point>,
     next_event: u64,
     stats: GrowthStats,
@@ -55,18 +74,10 @@ fn level_of(n: usize, event: u64) -> (u32, u64) {
 
 impl CcaGrowth {
     /// A run of `2^levels` separate monomers, all at the origin of their own frames.
-    pub(crate) fn start(
-        levels: u32,
-        seed: u64,
-        rotation: bool,
-        walk: Option<BrownianSteps>,
-    ) -> Self {
+    pub(crate) fn start(run: CcaRun) -> Self {
         Self {
-            levels,
-            seed,
-            rotation,
-            walk,
-            positions: vec![Point::ZERO; 1 << levels],
+            run,
+            positions: vec![Point::ZERO; 1 << run.levels],
             next_event: 0,
             stats: GrowthStats::default(),
         }
@@ -75,20 +86,14 @@ impl CcaGrowth {
     /// The run continued from `positions` (every monomer, as [`Self::positions`] gave them)
     /// before collision `next_event`.
     pub(crate) fn restore(
-        levels: u32,
-        seed: u64,
-        rotation: bool,
-        walk: Option<BrownianSteps>,
+        run: CcaRun,
         positions: Vec<Point>,
         next_event: u64,
         stats: GrowthStats,
     ) -> Result<Self, GrowthError> {
-        let n = 1usize << levels;
+        let n = 1usize << run.levels;
         let run = Self {
-            levels,
-            seed,
-            rotation,
-            walk,
+            run,
             positions,
             next_event,
             stats,
@@ -113,7 +118,7 @@ impl CcaGrowth {
 
     /// Collisions of the whole run, `2^L - 1`.
     pub(crate) fn total_events(&self) -> u64 {
-        (1u64 << self.levels) - 1
+        (1u64 << self.run.levels) - 1
     }
 
     pub(crate) fn next_event(&self) -> u64 {
@@ -149,14 +154,19 @@ impl CcaGrowth {
             // Spinning collisions try trajectories in parallel only when the level's
             // collisions are too few to occupy every thread (the result is the same either way).
             let width = if n / block >= threads { 1 } else { threads };
-            let (seed, rotation, walk) = (self.seed, self.rotation, &self.walk);
+            let CcaRun {
+                seed,
+                rotation,
+                walk,
+                ..
+            } = self.run;
             let range = first as usize * block..(first + chunk) as usize * block;
             let level_stats: Vec<GrowthStats> = self.positions[range]
                 .par_chunks_mut(block)
                 .enumerate()
                 .map(|(i, cluster)| {
                     let event = first_event + first + i as u64;
-                    let trajectories = collision(cluster, seed, event, rotation, walk, width);
+                    let trajectories = collision(cluster, seed, event, rotation, &walk, width);
                     progress.advance(1);
                     GrowthStats {
                         collisions: 1,

@@ -10,7 +10,7 @@
 //! engine's description.
 
 use super::body::{Monomers, Projectile, ProjectileSource};
-use super::cca::CcaGrowth;
+use super::cca::{CcaGrowth, CcaRun};
 use super::progress::NoProgress;
 use super::sequential::{SequentialGrowth, SequentialRun};
 use super::steps::BrownianSteps;
@@ -134,7 +134,12 @@ fn build(kind: ProjectileKind, size: usize, seed: u64, rotation: bool) -> Projec
             growth.finish()
         }
         ProjectileKind::Cca => {
-            let mut growth = CcaGrowth::start(size.trailing_zeros(), seed, rotation, None);
+            let mut growth = CcaGrowth::start(CcaRun {
+                levels: size.trailing_zeros(),
+                seed,
+                rotation,
+                walk: None,
+            });
             growth.advance(u64::MAX, &NoProgress);
             growth.finish()
         }

@@ -10,7 +10,7 @@
 //! cut into `advance` calls, and wherever it is snapshotted and resumed, it ends with the same
 //! bytes as one uninterrupted [`grow`], on any number of threads.
 
-use super::cca::CcaGrowth;
+use super::cca::{CcaGrowth, CcaRun};
 use super::hierarchical::sequential_run;
 use super::progress::{Advanced, GrowthStats, NoProgress, Progress};
 use super::sequential::{SequentialGrowth, SequentialState};
@@ -88,12 +88,7 @@ impl Growth {
         params.validate()?;
         let started = Instant::now();
         let engine = match params.mode {
-            GrowthMode::Cca => Engine::Cca(CcaGrowth::start(
-                cca_levels(params),
-                params.seed,
-                params.rotation == Some(true),
-                params.brownian_walk(),
-            )),
+            GrowthMode::Cca => Engine::Cca(CcaGrowth::start(CcaRun::of(params))),
             GrowthMode::Pca | GrowthMode::Hierarchical => {
                 Engine::Sequential(Box::new(SequentialGrowth::start(sequential_run(params))))
             }
@@ -121,10 +116,7 @@ impl Growth {
         let started = Instant::now();
         let engine = match (params.mode, bookkeeping) {
             (GrowthMode::Cca, None) => Engine::Cca(CcaGrowth::restore(
-                cca_levels(&params),
-                params.seed,
-                params.rotation == Some(true),
-                params.brownian_walk(),
+                CcaRun::of(&params),
                 positions,
                 next_event,
                 stats,
@@ -265,11 +257,6 @@ impl Growth {
             resumed_from_event: self.resumed_from_event,
         })
     }
-}
-
-/// Levels of a CCA run (`n` a power of two).
-fn cca_levels(params: &GrowthParams) -> u32 {
-    params.n.unwrap_or(1).trailing_zeros()
 }
 
 /// Grows the aggregate `params` describe, in one go.

@@ -138,10 +138,7 @@ fn arrive_spinning(
 ) -> (Vec<Point>, u64) {
     let event_seed = derived_seed(run.seed, run.kind, j);
     let (com, target_radius) = target.spin_sphere();
-    let target_body = ThermalBody {
-        mass: target.len() as Real,
-        inertia: target.inertia(),
-    };
+    let target_body = target.thermal_body();
     let single = projectile.members.len() == 1;
     let attempt = |k: u64| {
         let mut rng = trajectory_stream(event_seed, k);
@@ -327,10 +324,7 @@ impl Growing {
                         grid: target.grid(),
                         center,
                         radius,
-                        body: ThermalBody {
-                            mass: target.len() as Real,
-                            inertia: target.inertia(),
-                        },
+                        body: target.thermal_body(),
                         spins: run.target_spin,
                     };
                     super::brownian::arrive_spinning(&spinning, &projectile, walk, &mut rng)
@@ -540,7 +534,6 @@ impl SequentialGrowth {
     fn advance_on_worker(&mut self, events: u64, progress: &dyn Progress) -> Advanced {
         let run = &self.run;
         let growing = &mut self.growing;
-        let size = run.source.size() as u64;
         let total = total_events(run);
         let limit = growing.next_event.saturating_add(events).min(total);
         while growing.next_event < limit {
@@ -550,15 +543,11 @@ impl SequentialGrowth {
             if run.rotation || run.brownian.is_some() {
                 growing.step_alone(run, progress);
             } else {
+                // `limit` is at most the run's last event, so the batch never passes it.
                 let j = growing.next_event;
-                let remaining = match run.stop {
-                    Stop::Projectiles(k) => k - j,
-                    Stop::Monomers(n) => (n - growing.target.len() as u64).div_ceil(size),
-                }
-                .min(limit - j);
                 let batch = ((j / 64) as usize)
                     .clamp(1, MAX_BATCH)
-                    .min(remaining as usize) as u64;
+                    .min((limit - j) as usize) as u64;
                 growing.step_batch(run, progress, batch, &mut self.added);
             }
         }

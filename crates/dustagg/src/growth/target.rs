@@ -134,6 +134,14 @@ impl GrowingTarget {
         crate::mass::inertia_from_central_moments(n, central)
     }
 
+    /// The target as thermal motion sees it: its mass and inertia tensor.
+    pub(crate) fn thermal_body(&self) -> crate::motion::ThermalBody {
+        crate::motion::ThermalBody {
+            mass: self.grid.len() as Real,
+            inertia: self.inertia(),
+        }
+    }
+
     /// The sphere about the centre of mass that holds every centre (the launch sphere grown by
     /// the centre's offset from its centre): the frame in which a target spins.
     pub(crate) fn spin_sphere(&self) -> (Point, Real) {
