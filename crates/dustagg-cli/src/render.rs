@@ -147,18 +147,6 @@ pub fn run(args: RenderArgs) -> anyhow::Result<()> {
             crate::input::open(path, args.input_format).with_context(|| "cannot render".to_string())
         })
         .collect::<anyhow::Result<Vec<_>>>()?;
-    if let Some((path, _)) = args
-        .files
-        .iter()
-        .zip(&inputs)
-        .find(|(_, i)| i.file.aggregate.radii().is_some())
-    {
-        anyhow::bail!(
-            "{}: its monomers have unequal radii, which render does not draw yet (it would draw \
-             them all at one radius); export it with --format vtp for ParaView instead",
-            path.display()
-        );
-    }
     let files: Vec<&dustagg::io::AggregateFile> = inputs.iter().map(|i| &i.file).collect();
     let color = match args.color {
         ColorArg::Event => ColorMode::Event,
@@ -181,6 +169,7 @@ pub fn run(args: RenderArgs) -> anyhow::Result<()> {
         .map(|(k, f)| Scene {
             positions: f.aggregate.positions(),
             events: f.aggregate.events(),
+            radii: f.aggregate.radii(),
             label: labels.get(k).map(String::as_str),
         })
         .collect();

@@ -70,13 +70,6 @@ pub fn run(args: ViewArgs) -> anyhow::Result<()> {
     check_destination(&args.output, overwrite)?;
     let input = input::open(&args.file, args.input_format)?;
     let a = &input.file.aggregate;
-    if a.radii().is_some() {
-        anyhow::bail!(
-            "{}: its monomers have unequal radii, which view does not draw yet (it would draw \
-             them all at one radius); export it with --format vtp for ParaView instead",
-            args.file.display()
-        );
-    }
     let color = match args.color {
         ViewColor::Event => "event",
         ViewColor::Depth => "depth",
@@ -92,6 +85,7 @@ pub fn run(args: ViewArgs) -> anyhow::Result<()> {
     let page = view_page(
         a.positions(),
         a.events(),
+        a.radii(),
         &PageOptions {
             title,
             r0_um: args.r0_um,

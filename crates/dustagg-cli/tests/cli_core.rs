@@ -435,13 +435,14 @@ fn polydisperse_tunable_runs_keep_their_radii_through_analyze_export_and_view() 
     );
     assert!(output.status.success(), "{}", stderr(&output));
     assert!(stdout(&output).contains("dipoles"), "{}", stdout(&output));
-    // The pictures draw equal monomers only: refused rather than drawn at one radius.
-    assert_refused(d, &["view", "p.npz", "-o", "p.html"], "unequal radii");
-    assert_refused(
-        d,
-        &["render", "p.npz", "--size", "120", "-o", "p.png"],
-        "unequal radii",
-    );
+    // The pictures draw each monomer with its radius: the page carries the radii.
+    let output = dustagg(d, &["view", "p.npz", "-o", "p.html"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let html = std::fs::read_to_string(d.join("p.html")).unwrap();
+    assert!(html.contains("\"radii\":\""), "no radii in the page");
+    let output = dustagg(d, &["render", "p.npz", "--size", "120", "-o", "p.png"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(d.join("p.png").exists());
     // The text list reads back with the same radii.
     let output = dustagg(d, &["info", "p.txt", "--check", "--json"]);
     assert!(output.status.success(), "{}", stderr(&output));

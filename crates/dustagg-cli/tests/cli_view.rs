@@ -69,17 +69,58 @@ fn is_background(p: &[u8]) -> bool {
     (0..3).all(|c| (i32::from(p[c]) - bg[c]).abs() <= 3)
 }
 
+/// The browser, or `None` when it is missing and `DUSTAGG_SKIP_BROWSER=1` says to skip.
+fn browser_or_skip() -> Option<PathBuf> {
+    if let Some(browser) = chromium() {
+        return Some(browser);
+    }
+    if std::env::var("DUSTAGG_SKIP_BROWSER").as_deref() == Ok("1") {
+        eprintln!("skipped: no chromium and DUSTAGG_SKIP_BROWSER=1");
+        return None;
+    }
+    panic!(
+        "chromium is not installed: apt-get install -y --no-install-recommends chromium \
+         (or set DUSTAGG_CHROMIUM, or DUSTAGG_SKIP_BROWSER=1 to skip this test)"
+    );
+}
+
+/// A decoded screenshot: width, height, and RGB rows.
+struct Shot {
+    width: u32,
+    height: u32,
+    rgb: Vec<[u8; 3]>,
+}
+
+impl Shot {
+    fn read(path: &Path) -> Shot {
+        let decoder = png::Decoder::new(std::fs::File::open(path).unwrap());
+        let mut reader = decoder.read_info().unwrap();
+        let mut pixels = vec![0; reader.output_buffer_size()];
+        let frame = reader.next_frame(&mut pixels).unwrap();
+        let channels = frame.line_size / frame.width as usize;
+        let mut rgb = Vec::with_capacity((frame.width * frame.height) as usize);
+        for y in 0..frame.height as usize {
+            for x in 0..frame.width as usize {
+                let at = y * frame.line_size + x * channels;
+                rgb.push([pixels[at], pixels[at + 1], pixels[at + 2]]);
+            }
+        }
+        Shot {
+            width: frame.width,
+            height: frame.height,
+            rgb,
+        }
+    }
+
+    fn pixel(&self, x: u32, y: u32) -> &[u8; 3] {
+        &self.rgb[(y * self.width + x) as usize]
+    }
+}
+
 #[test]
 fn the_page_draws_the_aggregate_in_headless_chromium() {
-    let Some(browser) = chromium() else {
-        if std::env::var("DUSTAGG_SKIP_BROWSER").as_deref() == Ok("1") {
-            eprintln!("skipped: no chromium and DUSTAGG_SKIP_BROWSER=1");
-            return;
-        }
-        panic!(
-            "chromium is not installed: apt-get install -y --no-install-recommends chromium \
-             (or set DUSTAGG_CHROMIUM, or DUSTAGG_SKIP_BROWSER=1 to skip this test)"
-        );
+    let Some(browser) = browser_or_skip() else {
+        return;
     };
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();
@@ -136,16 +177,9 @@ fn the_page_draws_the_aggregate_in_headless_chromium() {
         "no screenshot: {}",
         String::from_utf8_lossy(&output.stderr)
     );
-    let decoder = png::Decoder::new(std::fs::File::open(&shot).unwrap());
-    let mut reader = decoder.read_info().unwrap();
-    let mut pixels = vec![0; reader.output_buffer_size()];
-    let frame = reader.next_frame(&mut pixels).unwrap();
-    assert_eq!((frame.width, frame.height), (800, 600));
-    let channels = frame.line_size / frame.width as usize;
-    let pixel = |x: u32, y: u32| {
-        let at = y as usize * frame.line_size + x as usize * channels;
-        &pixels[at..at + 3]
-    };
+    let image = Shot::read(&shot);
+    assert_eq!((image.width, image.height), (800, 600));
+    let pixel = |x: u32, y: u32| image.pixel(x, y);
     let share = |x0: u32, x1: u32, y0: u32, y1: u32| {
         let mut drawn = 0;
         for y in y0..y1 {
@@ -175,4 +209,81 @@ fn the_page_draws_the_aggregate_in_headless_chromium() {
         })
         .collect();
     assert!(colours.len() >= 4, "{colours:?}");
+}
+
+/// Unequal monomers: two spheres of radii 3 and 1 (far apart, so their discs do not overlap
+/// from any direction) are drawn as two round discs whose radii are in the ratio 3.
+#[test]
+fn the_page_draws_unequal_monomers_with_their_radii() {
+    let Some(browser) = browser_or_skip() else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("two.txt"), "0 0 0 3\n30 0 0 1\n").unwrap();
+    let written = dustagg(d, &["view", "two.txt", "-o", "two.html"]);
+    assert!(written.status.success(), "{}", stderr(&written));
+    let page = d.join("two.html");
+    let shot = d.join("two.png");
+    let output = run_chromium(
+        &browser,
+        d,
+        &page,
+        &[format!("--screenshot={}", shot.display())],
+    );
+    assert!(
+        shot.exists(),
+        "no screenshot: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let image = Shot::read(&shot);
+    let (w, h) = (image.width as usize, image.height as usize);
+    // Connected parts of drawn pixels (4-neighbours), with area and bounding box.
+    let mut part = vec![usize::MAX; w * h];
+    let mut discs = Vec::new();
+    for start in 0..w * h {
+        if part[start] != usize::MAX || is_background(&image.rgb[start]) {
+            continue;
+        }
+        let id = start;
+        let mut stack = vec![start];
+        part[start] = id;
+        let (mut area, mut x0, mut x1, mut y0, mut y1) = (0usize, w, 0, h, 0);
+        while let Some(p) = stack.pop() {
+            let (x, y) = (p % w, p / w);
+            area += 1;
+            (x0, x1, y0, y1) = (x0.min(x), x1.max(x), y0.min(y), y1.max(y));
+            let mut visit = |q: usize| {
+                if part[q] == usize::MAX && !is_background(&image.rgb[q]) {
+                    part[q] = id;
+                    stack.push(q);
+                }
+            };
+            if x > 0 {
+                visit(p - 1);
+            }
+            if x + 1 < w {
+                visit(p + 1);
+            }
+            if y > 0 {
+                visit(p - w);
+            }
+            if y + 1 < h {
+                visit(p + w);
+            }
+        }
+        let (bw, bh) = ((x1 - x0 + 1) as f64, (y1 - y0 + 1) as f64);
+        let fill = area as f64 / (bw * bh);
+        // Round: a square box about three quarters filled (a disc fills pi/4); the page's text
+        // and its rectangular panel and scale bar are not.
+        let round = (bw / bh - 1.0).abs() < 0.15 && (0.70..0.86).contains(&fill);
+        if area > 100 && round {
+            discs.push(((area as f64 / std::f64::consts::PI).sqrt(), bw, bh));
+        }
+    }
+    eprintln!("discs (equivalent radius px, box): {discs:?}");
+    assert_eq!(discs.len(), 2, "{discs:?}");
+    discs.sort_by(|a, b| b.0.total_cmp(&a.0));
+    let ratio = discs[0].0 / discs[1].0;
+    assert!((ratio - 3.0).abs() < 0.25, "radius ratio {ratio:.3}");
 }

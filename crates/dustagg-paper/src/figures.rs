@@ -102,6 +102,7 @@ fn images(
         .map(|(f, label)| Scene {
             positions: f.aggregate.positions(),
             events: f.aggregate.events(),
+            radii: None,
             label: Some(label.as_str()),
         })
         .collect();

@@ -367,9 +367,10 @@ fn export(
     }
 }
 
-/// Renders the aggregate as a PNG of `size` pixels square.
+/// Renders the aggregate as a PNG of `size` pixels square; `radii`, one per monomer, draws
+/// unequal spheres.
 #[pyfunction]
-#[pyo3(signature = (path, positions, events, size=1024, force=false))]
+#[pyo3(signature = (path, positions, events, size=1024, force=false, radii=None))]
 fn render(
     py: Python<'_>,
     path: PathBuf,
@@ -377,15 +378,22 @@ fn render(
     events: PyReadonlyArray1<'_, u64>,
     size: usize,
     force: bool,
+    radii: Option<PyReadonlyArray1<'_, f64>>,
 ) -> PyResult<()> {
     let positions = positions_of(&positions)?;
     let events = events.as_slice().map_err(error)?;
     if events.len() != positions.len() {
         return Err(error("events must have one entry per monomer"));
     }
+    let radii = radii
+        .as_ref()
+        .map(|r| r.as_slice())
+        .transpose()
+        .map_err(|_| error("radii must be a C-contiguous float64 array"))?;
     let scenes = [dustagg_viz::render::Scene {
         positions,
         events,
+        radii,
         label: None,
     }];
     let options = dustagg_viz::render::RenderOptions {

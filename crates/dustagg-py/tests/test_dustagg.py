@@ -102,8 +102,8 @@ def test_polydisperse_radii_are_a_numpy_array_that_round_trips(cli, tmp_path):
     assert dustagg.grow(mode="pca", n=50, seed=1).radii is None
     with pytest.raises(dustagg.Error, match="radius"):
         dustagg.Aggregate.from_positions(a.positions, radii=-a.radii).phi_out
-    with pytest.raises(dustagg.Error, match="unequal radii"):
-        a.render(tmp_path / "p.png")
+    a.render(tmp_path / "p.png", size=96)
+    assert (tmp_path / "p.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
 def test_threads_do_not_change_the_result():

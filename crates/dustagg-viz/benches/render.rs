@@ -13,6 +13,7 @@ fn bench(name: &str, positions: &[glam::DVec3], events: &[u64]) {
     let scene = Scene {
         positions,
         events,
+        radii: None,
         label: None,
     };
     let options = RenderOptions::default();

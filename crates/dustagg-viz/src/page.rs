@@ -1,8 +1,9 @@
 //! A self-contained HTML page that draws an aggregate in 3-D with WebGL2: one instanced quad per
 //! monomer, shaded in the fragment shader as a sphere impostor (with its true depth, so that
-//! spheres intersect correctly), orbit by dragging, zoom with the wheel, colour by growth event,
+//! spheres intersect correctly; unequal monomers each with its radius), orbit by dragging, zoom with the wheel, colour by growth event,
 //! by depth or by projectile, and a scale bar in r0 or micrometres. Everything (the positions as
-//! base64 little-endian float32, the event ids as uint32, the shaders and the script) is inside
+//! base64 little-endian float32, the event ids as uint32, the radii as float32 when they are
+//! unequal, the shaders and the script) is inside
 //! the one file, so it opens without a network.
 //!
 //! Level of detail: the page embeds at most [`PageOptions::max_monomers`] monomers (an even
@@ -51,8 +52,15 @@ pub struct Page {
     pub shown: usize,
 }
 
-/// Builds the page for monomers at `positions` (r0) with growth events `events`.
-pub fn view_page(positions: &[Point], events: &[u64], options: &PageOptions) -> Page {
+/// Builds the page for monomers at `positions` (r0) with growth events `events` and, for
+/// unequal monomers, `radii` (one per monomer, in the unit of `positions`; `None`: unit
+/// spheres).
+pub fn view_page(
+    positions: &[Point],
+    events: &[u64],
+    radii: Option<&[f64]>,
+    options: &PageOptions,
+) -> Page {
     let n = positions.len();
     let com = if n == 0 {
         Point::ZERO
@@ -64,10 +72,18 @@ pub fn view_page(positions: &[Point], events: &[u64], options: &PageOptions) -> 
     order.truncate(options.max_monomers.max(1).min(n));
     let mut coordinates = Vec::with_capacity(order.len() * 12);
     let mut ids = Vec::with_capacity(order.len() * 4);
+    let mut sizes = Vec::with_capacity(radii.map_or(0, |_| order.len() * 4));
     let mut radius: f64 = 1.0;
     for &i in &order {
         let p = positions[i as usize] - com;
-        radius = radius.max(p.length() + 1.0);
+        let r = radii
+            .and_then(|r| r.get(i as usize))
+            .copied()
+            .unwrap_or(1.0);
+        radius = radius.max(p.length() + r);
+        if radii.is_some() {
+            sizes.extend_from_slice(&(r as f32).to_le_bytes());
+        }
         for v in [p.x, p.y, p.z] {
             coordinates.extend_from_slice(&(v as f32).to_le_bytes());
         }
@@ -90,6 +106,7 @@ pub fn view_page(positions: &[Point], events: &[u64], options: &PageOptions) -> 
         "title": options.title,
         "positions": base64(&coordinates),
         "events": base64(&ids),
+        "radii": radii.map(|_| base64(&sizes)),
     });
     // JSON inside a script element: `</` must not close it early.
     let data = data.to_string().replace("</", "<\\/");
@@ -171,6 +188,7 @@ mod tests {
         let page = view_page(
             &positions,
             &events,
+            None,
             &PageOptions {
                 max_monomers: 10,
                 title: "a <b>".into(),
@@ -186,5 +204,43 @@ mod tests {
         let end = start + page.html[start..].find('"').unwrap();
         assert_eq!(end - start, 160);
         assert!(!page.html.contains("http://") && !page.html.contains("https://"));
+        assert!(page.html.contains("\"radii\":null"));
+    }
+
+    #[test]
+    fn unequal_radii_are_embedded_in_the_shown_order() {
+        let positions = [Point::new(-4.0, 0.0, 0.0), Point::new(3.0, 0.0, 0.0)];
+        let radii = [3.0, 0.5];
+        let page = view_page(&positions, &[0, 1], Some(&radii), &PageOptions::default());
+        let member = |name: &str| {
+            let key = format!("\"{name}\":\"");
+            let start = page.html.find(&key).unwrap() + key.len();
+            let end = start + page.html[start..].find('"').unwrap();
+            page.html[start..end].to_string()
+        };
+        // In the page's (shuffled) order, each radius beside its own position: the monomer at
+        // x = -3.5 from the centre of mass has radius 3.
+        let encode = |values: &[f32]| {
+            base64(
+                &values
+                    .iter()
+                    .flat_map(|v| v.to_le_bytes())
+                    .collect::<Vec<u8>>(),
+            )
+        };
+        let orders = [
+            (
+                encode(&[-3.5, 0.0, 0.0, 3.5, 0.0, 0.0]),
+                encode(&[3.0, 0.5]),
+            ),
+            (
+                encode(&[3.5, 0.0, 0.0, -3.5, 0.0, 0.0]),
+                encode(&[0.5, 3.0]),
+            ),
+        ];
+        let found = (member("positions"), member("radii"));
+        assert!(orders.contains(&found), "{found:?}");
+        // The view's radius reaches the far side of the larger sphere (centre of mass at -0.5).
+        assert!(page.html.contains("\"radius\":6.5"), "{}", page.html);
     }
 }

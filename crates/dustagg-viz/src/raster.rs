@@ -1,5 +1,5 @@
-//! Visibility: which sphere each pixel sees, and at what depth, for an orthographic view of equal
-//! spheres.
+//! Visibility: which sphere each pixel sees, and at what depth, for an orthographic view of
+//! spheres (each of its own radius).
 //!
 //! An orthographic ray through pixel centre `(u, v)` meets a sphere of centre `(x, y, z)` (screen
 //! coordinates, depth `z` toward the viewer) and radius `R` first at depth
@@ -13,7 +13,7 @@
 //! in parallel (rayon). The result does not depend on the thread count: ties in depth go to the
 //! sphere that sorts first (nearer front, then lower index).
 //!
-//! Memory: 12 bytes per sphere for the projected centres plus 4 bytes per tile entry (about 1-2
+//! Memory: 16 bytes per sphere for the projected centres and radii plus 4 bytes per tile entry (about 1-2
 //! per sphere), and 8 bytes per pixel.
 
 use rayon::prelude::*;
@@ -24,8 +24,8 @@ pub const TILE: usize = 16;
 /// No sphere at this pixel.
 pub const BACKGROUND: u32 = u32::MAX;
 
-/// A sphere centre in pixel coordinates: `x` to the right, `y` down (image rows), `z` toward
-/// the viewer, all in pixels.
+/// A sphere in pixel coordinates: centre `x` to the right, `y` down (image rows), `z` toward
+/// the viewer, and radius `r`, all in pixels.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ScreenSphere {
     /// Column coordinate of the centre (pixel `i` spans `[i, i+1)`).
@@ -34,6 +34,16 @@ pub struct ScreenSphere {
     pub y: f32,
     /// Depth toward the viewer.
     pub z: f32,
+    /// Radius.
+    pub r: f32,
+}
+
+impl ScreenSphere {
+    /// Depth of the sphere's front point, the nearest any pixel can see it.
+    #[inline]
+    pub fn front(&self) -> f32 {
+        self.z + self.r
+    }
 }
 
 /// What every pixel sees.
@@ -43,8 +53,6 @@ pub struct DepthImage {
     pub width: usize,
     /// Height in pixels.
     pub height: usize,
-    /// Sphere radius in pixels.
-    pub radius: f32,
     /// Depth of the visible surface (toward the viewer); `-inf` for background.
     pub depth: Vec<f32>,
     /// Index of the visible sphere, or [`BACKGROUND`].
@@ -52,13 +60,13 @@ pub struct DepthImage {
 }
 
 /// Casts one orthographic ray through the centre of every pixel of a `width x height` image and
-/// records the nearest sphere (radius `radius` pixels) it meets.
-pub fn rasterize(spheres: &[ScreenSphere], radius: f32, width: usize, height: usize) -> DepthImage {
+/// records the nearest sphere it meets.
+pub fn rasterize(spheres: &[ScreenSphere], width: usize, height: usize) -> DepthImage {
     let tiles_x = width.div_ceil(TILE);
     let tiles_y = height.div_ceil(TILE);
     let tile_range = |s: &ScreenSphere| -> Option<(usize, usize, usize, usize)> {
-        let (x0, x1) = (s.x - radius, s.x + radius);
-        let (y0, y1) = (s.y - radius, s.y + radius);
+        let (x0, x1) = (s.x - s.r, s.x + s.r);
+        let (y0, y1) = (s.y - s.r, s.y + s.r);
         if !(x1 > 0.0 && y1 > 0.0 && x0 < width as f32 && y0 < height as f32) {
             return None;
         }
@@ -124,7 +132,7 @@ pub fn rasterize(spheres: &[ScreenSphere], radius: f32, width: usize, height: us
                 let y0 = ty * TILE;
                 let w = TILE.min(width - x0);
                 let h = TILE.min(height - y0);
-                tile.draw(spheres, radius, list, x0, y0, w, h);
+                tile.draw(spheres, list, x0, y0, w, h);
                 for row in 0..h {
                     let to = row * width + x0;
                     depth_rows[to..to + w].copy_from_slice(&tile.depth[row * TILE..row * TILE + w]);
@@ -135,7 +143,6 @@ pub fn rasterize(spheres: &[ScreenSphere], radius: f32, width: usize, height: us
     DepthImage {
         width,
         height,
-        radius,
         depth,
         hit,
     }
@@ -157,11 +164,9 @@ impl TileBuffer {
 
     /// Rasterises the spheres of `list` (sorted here, nearest front first) into the `w x h`
     /// tile whose top-left pixel is `(x0, y0)`.
-    #[allow(clippy::too_many_arguments)]
     fn draw(
         &mut self,
         spheres: &[ScreenSphere],
-        radius: f32,
         list: &mut [u32],
         x0: usize,
         y0: usize,
@@ -171,10 +176,9 @@ impl TileBuffer {
         self.depth.fill(f32::NEG_INFINITY);
         self.hit.fill(BACKGROUND);
         list.sort_unstable_by(|&a, &b| {
-            let (za, zb) = (spheres[a as usize].z, spheres[b as usize].z);
+            let (za, zb) = (spheres[a as usize].front(), spheres[b as usize].front());
             zb.total_cmp(&za).then(a.cmp(&b))
         });
-        let r2 = radius * radius;
         let area = w * h;
         let mut covered = 0;
         let mut farthest_visible = f32::NEG_INFINITY;
@@ -186,10 +190,11 @@ impl TileBuffer {
                         .flat_map(|r| self.depth[r * TILE..r * TILE + w].iter().copied())
                         .fold(f32::INFINITY, f32::min);
                 }
-                if s.z + radius < farthest_visible {
+                if s.front() < farthest_visible {
                     break;
                 }
             }
+            let (radius, r2) = (s.r, s.r * s.r);
             // Rows and columns whose centres may fall inside the disc (one pixel of slack; the
             // exact test below uses global coordinates, as the brute-force oracle does).
             let local_y = s.y - y0 as f32;
@@ -226,15 +231,9 @@ impl TileBuffer {
 }
 
 /// The oracle of [`rasterize`]: every sphere tested at every pixel.
-pub fn rasterize_brute_force(
-    spheres: &[ScreenSphere],
-    radius: f32,
-    width: usize,
-    height: usize,
-) -> DepthImage {
+pub fn rasterize_brute_force(spheres: &[ScreenSphere], width: usize, height: usize) -> DepthImage {
     let mut depth = vec![f32::NEG_INFINITY; width * height];
     let mut hit = vec![BACKGROUND; width * height];
-    let r2 = radius * radius;
     for row in 0..height {
         for col in 0..width {
             let p = row * width + col;
@@ -242,10 +241,16 @@ pub fn rasterize_brute_force(
                 let dx = col as f32 + 0.5 - s.x;
                 let dy = row as f32 + 0.5 - s.y;
                 let d2 = dx * dx + dy * dy;
+                let r2 = s.r * s.r;
                 if d2 <= r2 {
                     let z = s.z + (r2 - d2).sqrt();
+                    // Ties as in the tiles: the nearer front, then the lower index.
                     let better = z > depth[p]
-                        || (z == depth[p] && hit[p] != BACKGROUND && (index as u32) < hit[p]);
+                        || (z == depth[p] && hit[p] != BACKGROUND && {
+                            let other = &spheres[hit[p] as usize];
+                            (s.front(), std::cmp::Reverse(index as u32))
+                                > (other.front(), std::cmp::Reverse(hit[p]))
+                        });
                     if better {
                         depth[p] = z;
                         hit[p] = index as u32;
@@ -257,7 +262,6 @@ pub fn rasterize_brute_force(
     DepthImage {
         width,
         height,
-        radius,
         depth,
         hit,
     }
@@ -267,7 +271,8 @@ pub fn rasterize_brute_force(
 mod tests {
     use super::*;
 
-    fn cloud(n: usize, seed: u64, extent: f32) -> Vec<ScreenSphere> {
+    /// `n` random spheres of radii between `radius` and `radius * (1 + spread)`.
+    fn cloud(n: usize, seed: u64, extent: f32, radius: f32, spread: f32) -> Vec<ScreenSphere> {
         let mut state = seed;
         let mut unit = || (crate::camera::splitmix64(&mut state) >> 40) as f32 / (1 << 24) as f32;
         (0..n)
@@ -275,6 +280,7 @@ mod tests {
                 x: unit() * extent - 5.0,
                 y: unit() * extent - 5.0,
                 z: unit() * 50.0,
+                r: radius * (1.0 + spread * unit()),
             })
             .collect()
     }
@@ -282,12 +288,42 @@ mod tests {
     #[test]
     fn bucketed_rasterisation_agrees_with_brute_force() {
         for (n, radius, seed) in [(1, 7.3, 1), (40, 3.1, 2), (400, 1.2, 3), (300, 9.7, 4)] {
-            let spheres = cloud(n, seed, 70.0);
-            let fast = rasterize(&spheres, radius, 61, 45);
-            let slow = rasterize_brute_force(&spheres, radius, 61, 45);
-            assert_eq!(fast.hit, slow.hit, "n = {n}, radius = {radius}");
-            assert_eq!(fast.depth, slow.depth);
+            for spread in [0.0, 3.0] {
+                let spheres = cloud(n, seed, 70.0, radius, spread);
+                let fast = rasterize(&spheres, 61, 45);
+                let slow = rasterize_brute_force(&spheres, 61, 45);
+                assert_eq!(fast.hit, slow.hit, "n = {n}, radius = {radius}, {spread}");
+                assert_eq!(fast.depth, slow.depth);
+            }
         }
+    }
+
+    /// A large sphere behind a small one: the small one is seen where it lies in front, the
+    /// large one around it, each over the disc of its own radius.
+    #[test]
+    fn unequal_spheres_cover_their_own_discs() {
+        let s = [
+            ScreenSphere {
+                x: 20.0,
+                y: 20.0,
+                z: 0.0,
+                r: 12.0,
+            },
+            ScreenSphere {
+                x: 20.0,
+                y: 20.0,
+                z: 15.0,
+                r: 3.0,
+            },
+        ];
+        let image = rasterize(&s, 40, 40);
+        let count = |k: u32| image.hit.iter().filter(|&&h| h == k).count() as f64;
+        let pi = std::f64::consts::PI;
+        assert!((count(1) - pi * 9.0).abs() < 6.0, "{}", count(1));
+        assert!((count(0) - pi * (144.0 - 9.0)).abs() < 20.0, "{}", count(0));
+        assert_eq!(image.hit[20 * 40 + 20], 1);
+        // The pixel centre (20.5, 20.5) is 0.5 px^2 off the axis.
+        assert!((image.depth[20 * 40 + 20] - (15.0 + 8.5f32.sqrt())).abs() < 1e-4);
     }
 
     #[test]
@@ -296,8 +332,9 @@ mod tests {
             x: 20.0,
             y: 20.0,
             z: 0.0,
+            r: 10.0,
         }];
-        let image = rasterize(&s, 10.0, 40, 40);
+        let image = rasterize(&s, 40, 40);
         assert_eq!(image.hit[20 * 40 + 20], 0);
         assert_eq!(image.hit[0], BACKGROUND);
         let covered = image.hit.iter().filter(|&&h| h == 0).count() as f64;

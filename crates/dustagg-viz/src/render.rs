@@ -5,8 +5,10 @@
 //! Layout of a panel of `size x size` pixels: a side margin of 4 %, a band at the top for the
 //! label (when there is one) and a band at the bottom for the scale bar (when there is one); the
 //! aggregate's centre of mass sits at the centre of what remains, and the pixel scale is the
-//! largest at which every panel's aggregate (its projected extent about its centre of mass, plus
-//! one monomer radius) fits. Lengths are in `r0` inside; micrometres appear only in the bar.
+//! largest at which every panel's aggregate (its projected extent about its centre of mass, each
+//! monomer with its radius) fits. Lengths are in `r0` inside (for unequal monomers, in units of
+//! their geometric-mean radius, each drawn with its own radius); micrometres appear only in the
+//! bar.
 
 use crate::camera::Camera;
 use crate::color::{base_color, ColorMode};
@@ -28,6 +30,9 @@ pub struct Scene<'a> {
     pub positions: &'a [DVec3],
     /// Growth event of each monomer (same length as `positions`).
     pub events: &'a [u64],
+    /// Radius of each monomer (same length as `positions`), in the unit of `positions`;
+    /// `None`: unit spheres.
+    pub radii: Option<&'a [f64]>,
     /// Panel label (e.g. `A`), drawn top left.
     pub label: Option<&'a str>,
 }
@@ -191,6 +196,7 @@ fn render_panels(
     for (scene, &c) in scenes.iter().zip(&centers) {
         extent = extent.max(projected_extent(
             scene.positions,
+            scene.radii,
             c,
             &camera,
             options.slice_width,
@@ -204,6 +210,7 @@ fn render_panels(
     for (k, (scene, &com)) in scenes.iter().zip(&centers).enumerate() {
         let (spheres, original) = project(
             scene.positions,
+            scene.radii,
             com,
             &camera,
             options.slice_width,
@@ -219,7 +226,7 @@ fn render_panels(
             )));
         }
         monomers_shown.push(spheres.len());
-        let depth = rasterize(&spheres, pixels_per_r0 as f32, size, size);
+        let depth = rasterize(&spheres, size, size);
         let last_event = scene.events.iter().copied().max().unwrap_or(0);
         let events = scene.events;
         let mode = options.color;
@@ -227,12 +234,13 @@ fn render_panels(
             let original_index = original.as_ref().map_or(i, |o| o[i] as usize);
             base_color(mode, events[original_index], last_event)
         };
-        let mut panel = crate::shade::shade(&depth, &spheres, &color, options.background);
+        let unit = pixels_per_r0 as f32;
+        let mut panel = crate::shade::shade(&depth, &spheres, unit, &color, options.background);
         let (x0, y0) = ((k % grid.0) * size, (k / grid.0) * size);
         let mut vector = with_vector.then(|| VectorPanel {
             x0,
             y0,
-            radius: depth.radius,
+            radius: unit,
             levels: levels(&depth, &spheres, &panel, original.as_deref()),
             scale_bar: None,
             label: None,
@@ -344,6 +352,26 @@ fn validate(scenes: &[Scene], options: &RenderOptions) -> Result<(), VizError> {
                 s.positions.len()
             )));
         }
+        if let Some(radii) = s.radii {
+            if radii.len() != s.positions.len() {
+                return Err(VizError::InvalidInput(format!(
+                    "aggregate {}: {} radii for {} monomers",
+                    k + 1,
+                    radii.len(),
+                    s.positions.len()
+                )));
+            }
+            if let Some((i, r)) = radii
+                .iter()
+                .enumerate()
+                .find(|(_, r)| !(r.is_finite() && **r > 0.0))
+            {
+                return Err(VizError::InvalidInput(format!(
+                    "aggregate {}: monomer {i} has radius {r}; radii must be finite and positive",
+                    k + 1
+                )));
+            }
+        }
         if s.positions.len() >= BACKGROUND_INDEX_LIMIT {
             return Err(VizError::InvalidInput(format!(
                 "aggregate {} has {} monomers; at most {} can be rendered",
@@ -359,9 +387,16 @@ fn validate(scenes: &[Scene], options: &RenderOptions) -> Result<(), VizError> {
 /// Sphere indices are `u32`, with `u32::MAX` meaning background.
 const BACKGROUND_INDEX_LIMIT: usize = u32::MAX as usize;
 
-/// Largest `|x|` or `|y|` on screen, plus one monomer radius, of the monomers shown.
+/// The radius of monomer `i` (1 without radii).
+#[inline]
+fn radius_of(radii: Option<&[f64]>, i: usize) -> f64 {
+    radii.map_or(1.0, |r| r[i])
+}
+
+/// Largest `|x|` or `|y|` on screen, plus its radius, of the monomers shown.
 fn projected_extent(
     positions: &[DVec3],
+    radii: Option<&[f64]>,
     com: DVec3,
     camera: &Camera,
     slice: Option<f64>,
@@ -369,12 +404,13 @@ fn projected_extent(
     let half_slab = slice.map_or(f64::INFINITY, |w| 0.5 * w);
     let extent = positions
         .par_iter()
-        .map(|&p| {
+        .enumerate()
+        .map(|(i, &p)| {
             let s = camera.project(p - com);
             if !s.is_finite() {
                 f64::NAN
             } else if s.z.abs() <= half_slab {
-                s.x.abs().max(s.y.abs()) + 1.0
+                s.x.abs().max(s.y.abs()) + radius_of(radii, i)
             } else {
                 0.0
             }
@@ -401,22 +437,27 @@ fn projected_extent(
 /// dropped some (`None`: all shown, in order).
 fn project(
     positions: &[DVec3],
+    radii: Option<&[f64]>,
     com: DVec3,
     camera: &Camera,
     slice: Option<f64>,
     scale: f64,
     (cx, cy): (f64, f64),
 ) -> (Vec<ScreenSphere>, Option<Vec<u32>>) {
-    let to_screen = |s: DVec3| ScreenSphere {
-        x: (cx + s.x * scale) as f32,
-        y: (cy - s.y * scale) as f32,
-        z: (s.z * scale) as f32,
+    let to_screen = |i: usize| {
+        let s = camera.project(positions[i] - com);
+        ScreenSphere {
+            x: (cx + s.x * scale) as f32,
+            y: (cy - s.y * scale) as f32,
+            z: (s.z * scale) as f32,
+            r: (radius_of(radii, i) * scale) as f32,
+        }
     };
     match slice {
         None => (
-            positions
-                .par_iter()
-                .map(|&p| to_screen(camera.project(p - com)))
+            (0..positions.len())
+                .into_par_iter()
+                .map(to_screen)
                 .collect(),
             None,
         ),
@@ -425,10 +466,7 @@ fn project(
                 .into_par_iter()
                 .filter(|&i| camera.project(positions[i as usize] - com).z.abs() <= 0.5 * width)
                 .collect();
-            let spheres = kept
-                .par_iter()
-                .map(|&i| to_screen(camera.project(positions[i as usize] - com)))
-                .collect();
+            let spheres = kept.par_iter().map(|&i| to_screen(i as usize)).collect();
             (spheres, Some(kept))
         }
     }

@@ -24,16 +24,17 @@ const SAMPLES: usize = 12;
 const LIGHT: [f32; 3] = [-0.45, 0.55, 0.70];
 
 /// Shades `depth` into an RGB image: `color(i)` is the base colour (linear `[0, 1]`) of sphere
-/// `i`, `centers[i]` its screen centre.
+/// `i`, `spheres[i]` its screen sphere, `unit` the monomer radius in pixels (the geometric-mean
+/// radius for unequal monomers), which sets the scale of the small occlusion radius.
 pub(crate) fn shade(
     depth: &DepthImage,
-    centers: &[crate::raster::ScreenSphere],
+    spheres: &[crate::raster::ScreenSphere],
+    unit: f32,
     color: &(dyn Fn(usize) -> [f32; 3] + Sync),
     background: [u8; 3],
 ) -> RgbImage {
     let (width, height) = (depth.width, depth.height);
-    let radius = depth.radius;
-    let small = (3.0 * radius).clamp(2.0, 60.0);
+    let small = (3.0 * unit).clamp(2.0, 60.0);
     let large = (0.05 * width.min(height) as f32).max(2.0 * small);
     let raw: Vec<f32> = (0..height)
         .into_par_iter()
@@ -62,11 +63,11 @@ pub(crate) fn shade(
                 if index == BACKGROUND {
                     continue;
                 }
-                let s = centers[index as usize];
+                let s = spheres[index as usize];
                 let n = [
-                    (col as f32 + 0.5 - s.x) / radius,
-                    -(row as f32 + 0.5 - s.y) / radius,
-                    (depth.depth[p] - s.z) / radius,
+                    (col as f32 + 0.5 - s.x) / s.r,
+                    -(row as f32 + 0.5 - s.y) / s.r,
+                    (depth.depth[p] - s.z) / s.r,
                 ];
                 let n = normalize(n);
                 let diffuse = dot(n, light).max(0.0);

@@ -30,9 +30,10 @@
 //! within 4 % at every level; discs of the true radius are 20-50 % too pale.
 //!
 //! **Order**: discs are sorted by the depth of their centres, farthest first (ties: higher index
-//! first, so the lower index ends on top, as in the raster). For equal spheres that do not
-//! overlap this painter's order is exact: the plane that bisects two centres separates the two
-//! spheres, so along any view ray the sphere with the nearer centre is met first.
+//! first, so the lower index ends on top, as in the raster). For spheres that do not overlap,
+//! of equal radii or not, this painter's order is exact: the radical plane of two spheres
+//! (where their power distances agree) separates them, and a view ray coming from the viewer
+//! starts on the side of the sphere with the nearer centre, so it meets that one first.
 
 use crate::image::RgbImage;
 use crate::raster::{DepthImage, ScreenSphere, BACKGROUND};
@@ -125,7 +126,8 @@ pub struct VectorPanel {
     pub x0: usize,
     /// Row of the panel's top-left corner in the whole picture.
     pub y0: usize,
-    /// Monomer radius in pixels (the same for every panel).
+    /// Monomer radius in pixels (the same for every panel; for unequal monomers the geometric
+    /// mean radius, each [`Circle`] having its own).
     pub radius: f32,
     /// Levels of detail, finest first: `levels[0]` has cells of one pixel, i.e. every visible
     /// monomer.
@@ -266,7 +268,6 @@ pub(crate) fn cell_circles(
         })
     };
     owners.par_sort_unstable_by_key(|o| (o.sphere, o.cell));
-    let radius = depth.radius;
     let mut circles: Vec<Circle> = owners
         .chunk_by(|a, b| a.sphere == b.sphere)
         .map(|run| {
@@ -285,6 +286,7 @@ pub(crate) fn cell_circles(
             }
             let n = u64::from(covered);
             let s = spheres[sphere as usize];
+            let radius = s.r;
             let drawn = if radius < cell as f32 && solid {
                 reach
             } else {
@@ -329,21 +331,24 @@ mod tests {
                 x: 20.0,
                 y: 20.0,
                 z: 0.0,
+                r: 8.0,
             },
             // Straight behind sphere 0: hidden.
             ScreenSphere {
                 x: 20.0,
                 y: 20.0,
                 z: -10.0,
+                r: 8.0,
             },
             // In front of sphere 0, half overlapping it.
             ScreenSphere {
                 x: 28.0,
                 y: 20.0,
                 z: 8.0,
+                r: 8.0,
             },
         ];
-        let depth = rasterize(&spheres, 8.0, 48, 40);
+        let depth = rasterize(&spheres, 48, 40);
         let mut shaded = RgbImage::filled(48, 40, [255, 255, 255]);
         shaded.fill_rect(0, 0, 48, 40, [10, 20, 30]);
         let circles = cell_circles(&depth, &spheres, &shaded, Some(&[5, 6, 7]), 1);
@@ -367,9 +372,10 @@ mod tests {
                 x: (4 + i % 12) as f32 + 0.8,
                 y: (4 + i / 12) as f32 + 0.5,
                 z: (i % 7) as f32,
+                r: 0.4,
             })
             .collect();
-        let depth = rasterize(&spheres, 0.4, 20, 20);
+        let depth = rasterize(&spheres, 20, 20);
         let shaded = RgbImage::filled(20, 20, [100, 100, 100]);
         let fine = cell_circles(&depth, &spheres, &shaded, None, 1);
         assert_eq!(fine.len(), 144, "one pixel each");

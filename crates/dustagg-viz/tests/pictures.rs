@@ -23,6 +23,7 @@ fn one(positions: &[DVec3], events: &[u64], options: &RenderOptions) -> dustagg_
         &[Scene {
             positions,
             events,
+            radii: None,
             label: None,
         }],
         options,
@@ -103,11 +104,70 @@ fn two_monomers_show_both_and_a_gap_around_them() {
         &[Scene {
             positions: &positions,
             events: &[0, 1],
+            radii: None,
             label: None
         }],
         &sliced
     )
     .is_err());
+}
+
+/// Unequal monomers are drawn each with its radius: a sphere of radius 3 touching one of 0.5.
+#[test]
+fn unequal_monomers_are_drawn_with_their_own_radii() {
+    let positions = [DVec3::ZERO, DVec3::new(3.5, 0.0, 0.0)];
+    let radii = [3.0, 0.5];
+    let r = render(
+        &[Scene {
+            positions: &positions,
+            events: &[0, 1],
+            radii: Some(&radii),
+            label: None,
+        }],
+        &options(200),
+    )
+    .unwrap();
+    // The picture fits the large sphere: extent 1.75 + 3 about the mean of the centres.
+    assert!((r.pixels_per_r0 - (200.0 - 2.0 * 8.0) / 2.0 / 4.75).abs() < 1e-9);
+    let drawn = |x: f64, y: f64| {
+        let (px, py) = pixel_of(&r, x, y);
+        r.image.pixel(px, py) != WHITE
+    };
+    for k in 0..16 {
+        let a = k as f64 * std::f64::consts::TAU / 16.0;
+        let (c, s) = (a.cos(), a.sin());
+        assert!(
+            drawn(-1.75 + 2.85 * c, 2.85 * s),
+            "inside the large one at {a:.2}"
+        );
+        if c < 0.5 {
+            assert!(
+                !drawn(-1.75 + 3.15 * c, 3.15 * s),
+                "outside the large one at {a:.2}"
+            );
+        }
+        assert!(
+            drawn(1.75 + 0.4 * c, 0.4 * s),
+            "inside the small one at {a:.2}"
+        );
+        if c > -0.5 {
+            assert!(
+                !drawn(1.75 + 0.62 * c, 0.62 * s),
+                "outside the small one at {a:.2}"
+            );
+        }
+    }
+    let bad = [1.0, -1.0];
+    let refused = render(
+        &[Scene {
+            positions: &positions,
+            events: &[0, 1],
+            radii: Some(&bad),
+            label: None,
+        }],
+        &options(200),
+    );
+    assert!(refused.unwrap_err().to_string().contains("radius -1"));
 }
 
 #[test]
@@ -167,11 +227,13 @@ fn panels_share_one_scale_and_the_render_ignores_thread_count() {
         Scene {
             positions: &small,
             events: &events[..1],
+            radii: None,
             label: Some("A"),
         },
         Scene {
             positions: &large,
             events: &events,
+            radii: None,
             label: Some("B"),
         },
     ];

@@ -17,6 +17,7 @@ fn scene<'a>(positions: &'a [DVec3], events: &'a [u64]) -> Scene<'a> {
     Scene {
         positions,
         events,
+        radii: None,
         label: None,
     }
 }
@@ -318,11 +319,13 @@ fn panels_keep_their_grid_labels_and_scale_bar() {
         Scene {
             positions: &a,
             events: &ea,
+            radii: None,
             label: Some("A"),
         },
         Scene {
             positions: &b,
             events: &eb,
+            radii: None,
             label: Some("<B&>"),
         },
     ];

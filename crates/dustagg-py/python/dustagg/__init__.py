@@ -146,12 +146,10 @@ class Aggregate:
                         self._radii())
 
     def render(self, path: PathLike, size: int = 1024, force: bool = False) -> None:
-        """Renders the aggregate as a PNG of ``size`` pixels square (equal monomers only)."""
-        if self.radii is not None:
-            raise Error("the monomers have unequal radii, which render does not draw yet; "
-                        "export the aggregate and draw it elsewhere")
+        """Renders the aggregate as a PNG of ``size`` pixels square (each monomer with its
+        radius)."""
         positions, events = self._arrays()
-        _dustagg.render(os.fspath(path), positions, events, size, force)
+        _dustagg.render(os.fspath(path), positions, events, size, force, self._radii())
 
     def analyze(self, bin_width: float = 1.0, orientations: int = 128, stages: int = 5,
                 tooth_samples: int = 64) -> Dict[str, Any]:

@@ -21,6 +21,8 @@
   const data = JSON.parse(document.getElementById("data").textContent);
   const centres = new Float32Array(decode(data.positions));
   const events = new Uint32Array(decode(data.events));
+  // Unequal monomers carry their radii (units of the geometric-mean radius); else all are 1.
+  const radii = data.radii ? new Float32Array(decode(data.radii)) : null;
   const shown = data.shown;
   if (shown < data.total) {
     document.getElementById("lod").textContent =
@@ -46,9 +48,11 @@
     in vec2 a_corner;
     in vec3 a_centre;
     in uint a_event;
+    in float a_radius;
     out vec2 v_uv;
     out vec3 v_color;
     out float v_z;
+    out float v_r;
     vec3 ramp(float t) {
       vec3 a = vec3(0.27, 0.00, 0.33), b = vec3(0.23, 0.32, 0.55), c = vec3(0.13, 0.57, 0.55);
       vec3 d = vec3(0.37, 0.79, 0.38), e = vec3(0.99, 0.91, 0.14);
@@ -65,9 +69,10 @@
     void main() {
       vec3 c = u_rotation * a_centre;
       c.z -= u_distance;
-      vec3 p = c + vec3(a_corner, 0.0);
+      vec3 p = c + vec3(a_corner * a_radius, 0.0);
       v_uv = a_corner;
       v_z = c.z;
+      v_r = a_radius;
       if (u_mode == 0) {
         v_color = ramp(float(a_event) / max(u_max_event, 1.0));
       } else if (u_mode == 1) {
@@ -86,6 +91,7 @@
     in vec2 v_uv;
     in vec3 v_color;
     in float v_z;
+    in float v_r;
     out vec4 color;
     void main() {
       float r2 = dot(v_uv, v_uv);
@@ -93,7 +99,7 @@
       vec3 n = vec3(v_uv, sqrt(1.0 - r2));
       float light = max(dot(n, normalize(vec3(-0.4, 0.5, 0.8))), 0.0);
       color = vec4(v_color * (0.28 + 0.72 * light) + 0.12 * pow(light, 24.0), 1.0);
-      float z = v_z + n.z;
+      float z = v_z + n.z * v_r;
       float ndc = (-2.0 * z - (u_far + u_near)) / (u_far - u_near);
       gl_FragDepth = 0.5 * ndc + 0.5;
     }`;
@@ -138,6 +144,13 @@
   attribute("a_corner", new Float32Array([-1, -1, 1, -1, -1, 1, 1, 1]), 2, false, 0);
   attribute("a_centre", centres, 3, false, 1);
   attribute("a_event", events, 1, true, 1);
+  if (radii) {
+    attribute("a_radius", radii, 1, false, 1);
+  } else {
+    const location = gl.getAttribLocation(program, "a_radius");
+    gl.disableVertexAttribArray(location);
+    gl.vertexAttrib1f(location, 1.0);
+  }
   gl.enable(gl.DEPTH_TEST);
 
   // View state: a rotation (rows are the screen axes in aggregate coordinates), and the half
