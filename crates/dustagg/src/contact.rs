@@ -39,40 +39,18 @@ impl ContactCheck {
 pub(crate) fn contact_graph(
     positions: &[Point],
     tolerance: Real,
-    mut pair: impl FnMut(Real),
+    pair: impl FnMut(Real),
 ) -> Result<(usize, usize), GridFull> {
     let grid = SpatialGrid::try_from_points(positions)?;
-    let mut parent: Vec<u32> = (0..positions.len() as u32).collect();
-    fn root(parent: &mut [u32], mut i: u32) -> u32 {
-        while parent[i as usize] != i {
-            parent[i as usize] = parent[parent[i as usize] as usize];
-            i = parent[i as usize];
-        }
-        i
-    }
     let reach = CONTACT_DISTANCE + tolerance;
-    let mut isolated = 0;
-    for (i, p) in positions.iter().enumerate() {
-        let mut touching = false;
-        grid.for_each_within(*p, reach, |j, q| {
-            if j as usize == i {
-                return;
-            }
-            touching = true;
-            if (j as usize) > i {
-                pair((q - *p).length());
-                let (a, b) = (root(&mut parent, i as u32), root(&mut parent, j));
-                parent[a.max(b) as usize] = a.min(b);
-            }
-        });
-        if !touching && positions.len() > 1 {
-            isolated += 1;
-        }
-    }
-    let components = (0..positions.len() as u32)
-        .filter(|&i| root(&mut parent, i) == i)
-        .count();
-    Ok((isolated, components))
+    Ok(walk_graph(
+        positions.len(),
+        |i, joined| {
+            let p = positions[i];
+            grid.for_each_within(p, reach, |j, q| joined(j, (q - p).length()));
+        },
+        pair,
+    ))
 }
 
 /// The contact graph of spheres of radii `radii` (one per monomer, finite and > 0): as
@@ -89,7 +67,30 @@ pub(crate) fn sphere_contact_graph(
         return contact_graph(positions, tolerance, |d| pair(d - CONTACT_DISTANCE));
     };
     let grid = SphereGrid::from_spheres(positions, radii);
-    let mut parent: Vec<u32> = (0..positions.len() as u32).collect();
+    Ok(walk_graph(
+        positions.len(),
+        |i, joined| {
+            let (p, a) = (positions[i], radii[i]);
+            grid.for_each_near(p, |j, q, b| {
+                let gap = (q - p).length() - (a + b);
+                if gap < tolerance {
+                    joined(j, gap);
+                }
+            });
+        },
+        pair,
+    ))
+}
+
+/// Union-find over `n` monomers: `joined_to(i, joined)` calls `joined(j, value)` for every
+/// monomer `j` joined to `i` (itself included or not), and `pair(value)` is called once per
+/// pair. Returns `(isolated, components)` as [`contact_graph`].
+fn walk_graph(
+    n: usize,
+    mut joined_to: impl FnMut(usize, &mut dyn FnMut(u32, Real)),
+    mut pair: impl FnMut(Real),
+) -> (usize, usize) {
+    let mut parent: Vec<u32> = (0..n as u32).collect();
     fn root(parent: &mut [u32], mut i: u32) -> u32 {
         while parent[i as usize] != i {
             parent[i as usize] = parent[parent[i as usize] as usize];
@@ -98,31 +99,25 @@ pub(crate) fn sphere_contact_graph(
         i
     }
     let mut isolated = 0;
-    for (i, (p, a)) in positions.iter().zip(radii).enumerate() {
+    for i in 0..n {
         let mut touching = false;
-        grid.for_each_near(*p, |j, q, b| {
+        joined_to(i, &mut |j, value| {
             if j as usize == i {
-                return;
-            }
-            let gap = (q - *p).length() - (a + b);
-            if gap >= tolerance {
                 return;
             }
             touching = true;
             if (j as usize) > i {
-                pair(gap);
+                pair(value);
                 let (x, y) = (root(&mut parent, i as u32), root(&mut parent, j));
                 parent[x.max(y) as usize] = x.min(y);
             }
         });
-        if !touching && positions.len() > 1 {
+        if !touching && n > 1 {
             isolated += 1;
         }
     }
-    let components = (0..positions.len() as u32)
-        .filter(|&i| root(&mut parent, i) == i)
-        .count();
-    Ok((isolated, components))
+    let components = (0..n as u32).filter(|&i| root(&mut parent, i) == i).count();
+    (isolated, components)
 }
 
 /// [`check_contacts`] for spheres of radii `radii` (`None`: unit spheres, exactly

@@ -3,7 +3,7 @@
 //! exact hit-and-stick bodies (touching pairs at 2 r0, one connected body); this says how far an
 //! imported one is from that, and which measures of `analyze` rely on it.
 
-use crate::contact::{contact_graph, sphere_contact_graph};
+use crate::contact::sphere_contact_graph;
 use crate::grid::{GridFull, SpatialGrid};
 use crate::math::{Point, Real, CONTACT_DISTANCE};
 use serde::Serialize;
@@ -50,25 +50,7 @@ impl ImportCheck {
 /// Checks unit spheres at `positions` for overlaps and disconnected parts. Fails only for input
 /// so heavily overlapping that it cannot be indexed.
 pub fn check_import(positions: &[Point], tolerance: Real) -> Result<ImportCheck, GridFull> {
-    let mut check = ImportCheck {
-        overlapping_pairs: 0,
-        deepest_overlap: 0.0,
-        touching_pairs: 0,
-        components: 0,
-        isolated: 0,
-        tolerance,
-    };
-    let (isolated, components) = contact_graph(positions, tolerance, |d| {
-        if d < CONTACT_DISTANCE - tolerance {
-            check.overlapping_pairs += 1;
-            check.deepest_overlap = check.deepest_overlap.max(CONTACT_DISTANCE - d);
-        } else {
-            check.touching_pairs += 1;
-        }
-    })?;
-    check.isolated = isolated;
-    check.components = components;
-    Ok(check)
+    check_import_spheres(positions, None, tolerance)
 }
 
 /// [`check_import`] for spheres of radii `radii` (`None`: unit spheres): pairs with a gap
@@ -78,9 +60,6 @@ pub fn check_import_spheres(
     radii: Option<&[Real]>,
     tolerance: Real,
 ) -> Result<ImportCheck, GridFull> {
-    if radii.is_none() {
-        return check_import(positions, tolerance);
-    }
     let mut check = ImportCheck {
         overlapping_pairs: 0,
         deepest_overlap: 0.0,

@@ -101,7 +101,12 @@ pub fn second_moments_about(positions: &[Point], center: Point) -> [f64; 6] {
 /// (`[xx, yy, zz, xy, xz, yz]` about the centre of mass):
 /// `I = sum_i (|r_i|^2 1 - r_i r_i^T) + n (2/5) 1`.
 pub fn inertia_from_central_moments(n: usize, central: [f64; 6]) -> DMat3 {
-    let own = MONOMER_OWN_INERTIA * n as f64;
+    inertia_matrix(central, MONOMER_OWN_INERTIA * n as f64)
+}
+
+/// `sum (|r|^2 1 - r r^T)` from the second moments `[xx, yy, zz, xy, xz, yz]`, plus `own` (the
+/// spheres' own moments) on the diagonal.
+fn inertia_matrix(central: [f64; 6], own: f64) -> DMat3 {
     let [xx, yy, zz, xy, xz, yz] = central;
     DMat3::from_cols_array(&[
         yy + zz + own,
@@ -191,18 +196,7 @@ pub fn weighted_inertia_tensor(positions: &[Point], radii: &[f64]) -> DMat3 {
         s[5] += w * r.y * r.z;
         own += MONOMER_OWN_INERTIA * w * a * a;
     }
-    let [xx, yy, zz, xy, xz, yz] = s;
-    DMat3::from_cols_array(&[
-        yy + zz + own,
-        -xy,
-        -xz,
-        -xy,
-        xx + zz + own,
-        -yz,
-        -xz,
-        -yz,
-        xx + yy + own,
-    ])
+    inertia_matrix(s, own)
 }
 
 #[cfg(test)]
