@@ -55,6 +55,10 @@ pub struct RotatingHit {
 struct MotionBounds {
     /// Largest speed `V`.
     speed: Real,
+    /// `|v|`, `|w_p|` and `|w_t|`, for the speed bound of one member.
+    linear: Real,
+    projectile_spin: Real,
+    target_spin: Real,
     /// Sweep interval: over this time a point stays within `SWEEP_SLACK` of its chord.
     interval: Real,
 }
@@ -75,7 +79,23 @@ impl MotionBounds {
         } else {
             Real::INFINITY
         };
-        Self { speed, interval }
+        Self {
+            speed,
+            linear: motion.velocity.length(),
+            projectile_spin: w_p,
+            target_spin: w_t,
+            interval,
+        }
+    }
+
+    /// Speed bound of the member at body distance `arm` from the projectile's centre of mass
+    /// while it stays within `lever` of the target's centre: `|v| + |w_p| arm + |w_t| lever`
+    /// (at most [`Self::speed`]). Near contact this is what limits conservative advancement:
+    /// the touching members of a spinning projectile are rarely its farthest, and the target's
+    /// spin moves them by their own distance from its axis, not by the farthest reach.
+    #[inline]
+    fn member_speed(&self, arm: Real, lever: Real) -> Real {
+        (self.linear + self.projectile_spin * arm + self.target_spin * lever).min(self.speed)
     }
 }
 
@@ -187,7 +207,11 @@ impl Search<'_> {
         if gap <= self.tolerance {
             Measured::Touching
         } else {
-            Measured::SafeUntil(t + gap / speed)
+            // While the member moves less than `gap` it stays within `|y - c| + gap` of the
+            // target's centre, so at most this fast; it cannot close the gap sooner.
+            let lever = (y - self.center).length() + gap;
+            let member_speed = self.bounds.member_speed(q.length(), lever);
+            Measured::SafeUntil(t + gap / member_speed)
         }
     }
 }
