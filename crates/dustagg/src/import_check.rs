@@ -6,6 +6,7 @@
 use crate::contact::sphere_contact_graph;
 use crate::grid::{GridFull, SpatialGrid};
 use crate::math::{Point, Real, CONTACT_DISTANCE};
+use rayon::prelude::*;
 use serde::Serialize;
 
 /// Tolerance of the check, in r0: pairs within `2 +- IMPORT_TOLERANCE` touch. Printed files
@@ -93,7 +94,7 @@ pub fn sphere_contact_counts(
     };
     let grid = crate::sphere_grid::SphereGrid::from_spheres(positions, radii);
     Ok(positions
-        .iter()
+        .par_iter()
         .zip(radii)
         .enumerate()
         .map(|(i, (p, a))| {
@@ -111,7 +112,7 @@ pub fn sphere_contact_counts(
 pub fn contact_counts(positions: &[Point], tolerance: Real) -> Result<Vec<u32>, GridFull> {
     let grid = SpatialGrid::try_from_points(positions)?;
     Ok(positions
-        .iter()
+        .par_iter()
         .enumerate()
         .map(|(i, p)| {
             let mut count = 0;

@@ -17,6 +17,17 @@ pub type Rotation = glam::DQuat;
 /// Distance between the centres of two touching monomers, in units of `r0`.
 pub const CONTACT_DISTANCE: Real = 2.0;
 
+/// `v.floor() as i64` for every `v` (saturating, NaN to 0), without the library call that
+/// `floor` is on baseline x86-64 (no SSE4.1 `roundsd`): the cell lookups of every query use it,
+/// and the call was a sixth of the instructions of cluster-cluster growth. Truncation is
+/// exact in `i64` and back (a double of magnitude `>= 2^53` is an integer), so subtracting one
+/// where it rounded up gives the floor.
+#[inline]
+pub fn floor_to_i64(v: Real) -> i64 {
+    let t = v as i64;
+    t.saturating_sub(i64::from((t as Real) > v))
+}
+
 /// A direction drawn uniformly on the unit sphere (Archimedes: `z` uniform in [-1, 1]).
 pub fn random_unit_vector<R: Rng + ?Sized>(rng: &mut R) -> Vector {
     let z = 2.0 * rng.random::<Real>() - 1.0;
@@ -143,5 +154,38 @@ mod tests {
         let fraction = inside as f64 / n as f64;
         let sigma = (0.25_f64 * 0.75 / n as f64).sqrt();
         assert!((fraction - 0.25).abs() < 5.0 * sigma);
+    }
+
+    #[test]
+    fn floor_to_i64_is_floor_as_i64_everywhere() {
+        let mut values = vec![
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            -1.0,
+            1.0 - 1e-16,
+            -1e-300,
+            2f64.powi(52) + 0.5,
+            -(2f64.powi(52) + 0.5),
+            2f64.powi(53),
+            2f64.powi(63),
+            -(2f64.powi(63)),
+            1e300,
+            -1e300,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            f64::MIN_POSITIVE,
+            -f64::MIN_POSITIVE,
+        ];
+        let mut rng = rand::rngs::StdRng::seed_from_u64(7);
+        for _ in 0..100_000 {
+            let scale = 10f64.powi(rng.random_range(-3..20));
+            values.push(rng.random_range(-1.0..1.0) * scale);
+        }
+        for v in values {
+            assert_eq!(floor_to_i64(v), v.floor() as i64, "{v:e}");
+        }
     }
 }

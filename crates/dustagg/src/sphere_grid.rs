@@ -6,7 +6,7 @@
 //! one is simpler (a map from cell to indices) because polydisperse aggregates are grown only
 //! by the tunable engine, which places each monomer once.
 
-use crate::math::{Point, Real};
+use crate::math::{floor_to_i64, Point, Real};
 use std::collections::HashMap;
 
 /// A hash grid of spheres with their radii.
@@ -45,9 +45,9 @@ impl SphereGrid {
 
     fn key(&self, p: Point) -> [i64; 3] {
         [
-            (p.x / self.cell).floor() as i64,
-            (p.y / self.cell).floor() as i64,
-            (p.z / self.cell).floor() as i64,
+            floor_to_i64(p.x / self.cell),
+            floor_to_i64(p.y / self.cell),
+            floor_to_i64(p.z / self.cell),
         ]
     }
 

@@ -11,7 +11,7 @@
 //! [`time_of_impact`] as the brute-force twin, so both give identical hits.
 
 use super::{ray_sphere::time_of_impact, BestHit, CastHit};
-use crate::math::{orthonormal_basis, Point, Real, Vector, CONTACT_DISTANCE};
+use crate::math::{floor_to_i64, orthonormal_basis, Point, Real, Vector, CONTACT_DISTANCE};
 use rayon::prelude::*;
 
 /// Margin by which projected candidates are over-selected before the exact test.
@@ -103,23 +103,24 @@ impl ProjectedBins {
     }
 
     fn bin_of(&self, u: Real, v: Real) -> usize {
-        let column = (((u - self.origin.0) / self.bin_size).floor() as usize).min(self.columns - 1);
-        let row = (((v - self.origin.1) / self.bin_size).floor() as usize).min(self.rows - 1);
+        let bin = |x: Real| floor_to_i64(x / self.bin_size).max(0) as usize;
+        let column = bin(u - self.origin.0).min(self.columns - 1);
+        let row = bin(v - self.origin.1).min(self.rows - 1);
         row * self.columns + column
     }
 
     fn cast(&self, targets: &[Point], q: Point, direction: Vector, j: u32, best: &mut BestHit) {
         let (u, v) = (q.dot(self.e1), q.dot(self.e2));
         let reach = CONTACT_DISTANCE + SELECTION_MARGIN;
-        let column_of = |x: Real| ((x - self.origin.0) / self.bin_size).floor();
-        let row_of = |y: Real| ((y - self.origin.1) / self.bin_size).floor();
+        let column_of = |x: Real| floor_to_i64((x - self.origin.0) / self.bin_size);
+        let row_of = |y: Real| floor_to_i64((y - self.origin.1) / self.bin_size);
         let (c0, c1) = (column_of(u - reach), column_of(u + reach));
         let (r0, r1) = (row_of(v - reach), row_of(v + reach));
-        if c1 < 0.0 || r1 < 0.0 || c0 >= self.columns as Real || r0 >= self.rows as Real {
+        if c1 < 0 || r1 < 0 || c0 >= self.columns as i64 || r0 >= self.rows as i64 {
             return;
         }
-        let (c0, c1) = (c0.max(0.0) as usize, (c1 as usize).min(self.columns - 1));
-        let (r0, r1) = (r0.max(0.0) as usize, (r1 as usize).min(self.rows - 1));
+        let (c0, c1) = (c0.max(0) as usize, (c1 as usize).min(self.columns - 1));
+        let (r0, r1) = (r0.max(0) as usize, (r1 as usize).min(self.rows - 1));
         for row in r0..=r1 {
             let first = self.starts[row * self.columns + c0] as usize;
             let last = self.starts[row * self.columns + c1 + 1] as usize;
