@@ -29,6 +29,8 @@ pub fn flag_of_field(field: &str) -> Option<&'static str> {
         "df" => "--df",
         "kf" => "--kf",
         "radius_sd" => "--radius-sd",
+        "tunable_method" => "--tunable-method",
+        "subcluster_size" => "--subcluster-size",
         _ => return None,
     })
 }

@@ -64,6 +64,15 @@ pub enum WalkArg {
     Jumps,
 }
 
+/// How a tunable aggregate is built.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum TunableMethodArg {
+    /// Particle-cluster: monomers one at a time, every prefix on the law (default).
+    Pc,
+    /// Cluster-cluster (FracVAL): subclusters joined pairwise, every join on the law.
+    Cc,
+}
+
 /// Arguments of `dustagg grow`.
 #[derive(Args, Debug, Default)]
 pub struct GrowArgs {
@@ -141,6 +150,14 @@ pub struct GrowArgs {
     /// default; up to 3); lengths are then in units of the geometric mean radius.
     #[arg(long, allow_negative_numbers = true)]
     pub radius_sd: Option<f64>,
+    /// Tunable: pc (default; particle-cluster, Filippov et al. 2000) or cc (cluster-cluster
+    /// joins of subclusters, as FracVAL).
+    #[arg(long, value_enum)]
+    pub tunable_method: Option<TunableMethodArg>,
+    /// Tunable cc: monomers per subcluster (default FracVAL's: 5 below N = 50, 50 above 500,
+    /// else N / 10).
+    #[arg(long, allow_negative_numbers = true)]
+    pub subcluster_size: Option<u64>,
     /// Events between checkpoints (projectiles; CCA: collisions; default: 10^7 monomers' worth).
     #[arg(long, allow_negative_numbers = true)]
     pub checkpoint_every: Option<u64>,
@@ -179,6 +196,8 @@ fn flags_as_run_file(args: &GrowArgs) -> RunFile {
         df: args.df,
         kf: args.kf,
         radius_sd: args.radius_sd,
+        tunable_method: args.tunable_method.and_then(value_name),
+        subcluster_size: args.subcluster_size,
     }
 }
 

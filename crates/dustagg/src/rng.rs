@@ -27,6 +27,11 @@ pub enum StreamKind {
     Tunable = 6,
     /// The radius of one monomer of polydisperse tunable aggregation.
     TunableRadius = 7,
+    /// The placement of one monomer of a subcluster of cluster-cluster tunable aggregation
+    /// (index: the monomer's index in the run).
+    TunableSubcluster = 8,
+    /// One join of cluster-cluster tunable aggregation (index enumerates joins level by level).
+    TunableJoin = 9,
 }
 
 /// SplitMix64 finaliser (Steele, Lea & Flood 2014): a bijective mixer of 64-bit words.

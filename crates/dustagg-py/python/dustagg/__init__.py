@@ -35,7 +35,7 @@ RUN_FIELDS = (
     "mode", "n", "seed", "threads", "output", "projectile", "projectile_size", "projectiles",
     "pool", "rotation", "projectile_rotation", "target_spin", "trajectory", "mean_free_path",
     "walk", "gas_density_g_cm3", "temperature_k", "r0_um", "checkpoint_every", "df", "kf",
-    "radius_sd",
+    "radius_sd", "tunable_method", "subcluster_size",
 )
 
 

@@ -136,6 +136,29 @@ pub enum GrowthError {
         /// Why.
         reason: String,
     },
+    /// A join or subcluster of a cluster-cluster tunable run that cannot follow the law.
+    #[error("tunable cluster-cluster aggregation with df = {df}, kf = {kf} stops {stage}: {reason}; try another df, kf or subcluster_size, or tunable_method = \"pc\"")]
+    TunableJoinInfeasible {
+        /// How far the run got (the subcluster or the join, with the monomers joined so far).
+        stage: String,
+        /// The fractal dimension.
+        df: f64,
+        /// The prefactor.
+        kf: f64,
+        /// Why.
+        reason: String,
+    },
+    /// A subcluster size without the cluster-cluster method.
+    #[error("subcluster_size applies to tunable_method = \"cc\" only; give that method or leave subcluster_size out")]
+    SubclusterWithoutCc,
+    /// A subcluster too small to be built.
+    #[error(
+        "subcluster_size = {value}: give 2 or more monomers per subcluster (FracVAL uses 5 to 50)"
+    )]
+    BadSubclusterSize {
+        /// Its value.
+        value: u64,
+    },
     // --- run files (growth::run_file) ---
     /// No growth mode.
     #[error(
@@ -200,6 +223,10 @@ impl GrowthError {
             GrowthError::NoFractalLaw { missing } => Some(missing),
             GrowthError::BadRadiusSd { .. } => Some("radius_sd"),
             GrowthError::TunableInfeasible { .. } => Some("df"),
+            GrowthError::TunableJoinInfeasible { .. } => Some("df"),
+            GrowthError::SubclusterWithoutCc | GrowthError::BadSubclusterSize { .. } => {
+                Some("subcluster_size")
+            }
             GrowthError::NoProjectileKind => Some("projectile"),
             GrowthError::NoMeanFreePath
             | GrowthError::NotBrownian

@@ -21,7 +21,7 @@
 //! | [`brownian`] | Brownian walks onto a fixed or a spinning target |
 //! | `arrival` | one arrival of sequential growth: straight or spinning, with migration |
 //! | `radii` | lognormal monomer radii of polydisperse tunable runs |
-//! | `cca`, `sequential`, `tunable` | the engines: CCA levels; one projectile per event; tunable PCA (equal or lognormal monomers) |
+//! | `cca`, `sequential`, `tunable`, `tunable_cc` | the engines: CCA levels; one projectile per event; tunable PCA (equal or lognormal monomers); tunable cluster-cluster joins of tunable subclusters |
 //! | `hierarchical` | projectiles built by the engines, fresh or pooled; the run's engine |
 //! | `run` | [`Growth`], [`Checkpoint`], [`Grown`], [`grow`] |
 //! | [`run_file`] | [`RunFile`]: a run written down in TOML, read into [`GrowthParams`] |
@@ -44,6 +44,7 @@ mod steps;
 mod target;
 mod trials;
 mod tunable;
+mod tunable_cc;
 
 pub use body::{Monomers, Projectile, ProjectileSource};
 pub use error::GrowthError;
@@ -51,8 +52,8 @@ pub use hierarchical::{
     regenerate_projectiles, FreshProjectiles, ProjectilePool, RegeneratedProjectiles,
 };
 pub use params::{
-    GrowthMode, GrowthParams, ProjectileKind, Stop, TrajectoryKind, WalkKind, MAX_MONOMERS,
-    MAX_RADIUS_SD,
+    default_subcluster_size, GrowthMode, GrowthParams, ProjectileKind, Stop, TrajectoryKind,
+    TunableMethod, WalkKind, MAX_MONOMERS, MAX_RADIUS_SD,
 };
 pub use progress::{Advanced, GrowthStats, NoProgress, Progress, StopFlag};
 pub use run::{grow, grow_with, Checkpoint, Grown, Growth};

@@ -70,6 +70,43 @@ impl WalkKind {
     }
 }
 
+/// How a tunable run builds its aggregate.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TunableMethod {
+    /// Sequential particle-cluster aggregation (Filippov, Zurita & Rosner 2000, section 2):
+    /// every prefix from three monomers on follows the law. The method of every tunable run
+    /// file and checkpoint that names none.
+    #[default]
+    Pc,
+    /// Cluster-cluster aggregation as in FracVAL (Morán et al. 2019): subclusters built by
+    /// `Pc`, then joined pairwise, level by level, each join on the law.
+    Cc,
+}
+
+impl TunableMethod {
+    /// The name used in run files and metadata.
+    pub fn name(self) -> &'static str {
+        match self {
+            TunableMethod::Pc => "pc",
+            TunableMethod::Cc => "cc",
+        }
+    }
+}
+
+/// Monomers per subcluster of a cluster-cluster tunable run of `n` monomers that names none:
+/// FracVAL's rule (Morán et al. 2019; the authors' Fortran release, `CCA_sub`): 5 below 50
+/// monomers, 50 above 500, else a tenth of `n`.
+pub fn default_subcluster_size(n: u64) -> u64 {
+    if n < 50 {
+        5
+    } else if n > 500 {
+        50
+    } else {
+        n / 10
+    }
+}
+
 /// When a sequential (PCA or hierarchical) run stops.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Stop {
@@ -214,6 +251,14 @@ pub struct GrowthParams {
     /// monodisperse unit spheres.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub radius_sd: Option<f64>,
+    /// Tunable: how the aggregate is built ([`TunableMethod`]); absent: `pc`, the only method
+    /// of the files and checkpoints written before the field existed. Run files store `pc`
+    /// as no field, so that one run has one set of parameters.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tunable_method: Option<TunableMethod>,
+    /// Tunable `cc`: monomers per subcluster (default [`default_subcluster_size`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub subcluster_size: Option<u64>,
 }
 
 impl GrowthParams {
@@ -237,6 +282,8 @@ impl GrowthParams {
             df: None,
             kf: None,
             radius_sd: None,
+            tunable_method: None,
+            subcluster_size: None,
         }
     }
 
@@ -249,6 +296,33 @@ impl GrowthParams {
         }
     }
 
+    /// The same tunable run built by cluster-cluster aggregation ([`TunableMethod::Cc`]) with
+    /// subclusters of `subcluster_size` monomers (`None`: [`default_subcluster_size`]).
+    pub fn with_cluster_cluster(mut self, subcluster_size: Option<u64>) -> Self {
+        self.tunable_method = Some(TunableMethod::Cc);
+        self.subcluster_size = subcluster_size;
+        self
+    }
+
+    /// The method of a tunable run (`pc` when none is named).
+    pub fn tunable_method(&self) -> TunableMethod {
+        self.tunable_method.unwrap_or_default()
+    }
+
+    /// Monomers per subcluster of a `cc` tunable run (given, or FracVAL's default).
+    pub fn subcluster_monomers(&self) -> u64 {
+        self.subcluster_size
+            .unwrap_or_else(|| default_subcluster_size(self.final_size()))
+    }
+
+    /// What `event[i]` of an aggregate grown by this run means (stored in every file).
+    pub fn event_meaning(&self) -> &'static str {
+        match (self.mode, self.tunable_method()) {
+            (GrowthMode::Tunable, TunableMethod::Cc) => "event k placed monomer k; every subcluster and every joined cluster is a contiguous block and follows the run's fractal law",
+            (mode, _) => mode.event_meaning(),
+        }
+    }
+
     /// Checks the fields of the fractal law: both given exactly for tunable runs, in range.
     fn validate_law(&self) -> Result<(), GrowthError> {
         if self.mode != GrowthMode::Tunable {
@@ -256,6 +330,8 @@ impl GrowthParams {
                 ("df", self.df.is_some()),
                 ("kf", self.kf.is_some()),
                 ("radius_sd", self.radius_sd.is_some()),
+                ("tunable_method", self.tunable_method.is_some()),
+                ("subcluster_size", self.subcluster_size.is_some()),
             ] {
                 if given {
                     return Err(GrowthError::NotTunable { field });
@@ -280,6 +356,14 @@ impl GrowthParams {
         if let Some(value) = self.radius_sd {
             if !(value.is_finite() && (1.0..=MAX_RADIUS_SD).contains(&value)) {
                 return Err(GrowthError::BadRadiusSd { value });
+            }
+        }
+        if let Some(size) = self.subcluster_size {
+            if self.tunable_method() != TunableMethod::Cc {
+                return Err(GrowthError::SubclusterWithoutCc);
+            }
+            if size < 2 {
+                return Err(GrowthError::BadSubclusterSize { value: size });
             }
         }
         Ok(())

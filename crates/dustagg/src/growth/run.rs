@@ -16,7 +16,7 @@ use super::progress::{Advanced, GrowthStats, NoProgress, Progress};
 use super::sequential::{SequentialGrowth, SequentialState};
 use super::target::TargetBookkeeping;
 use super::tunable::{FractalLaw, TunableGrowth};
-use super::{GrowthError, GrowthMode, GrowthParams};
+use super::{GrowthError, GrowthMode, GrowthParams, TunableMethod};
 use crate::aggregate::Aggregate;
 use crate::math::Point;
 use std::time::{Duration, Instant};
@@ -91,6 +91,29 @@ fn tunable_radii(params: &GrowthParams) -> Option<Vec<f64>> {
     })
 }
 
+/// The engine of a valid tunable run, continued from its first monomers `prefix` (empty for a
+/// fresh run) with the statistics they had: particle-cluster, or cluster-cluster joins of
+/// particle-cluster subclusters ([`TunableMethod`]).
+fn tunable_engine(
+    params: &GrowthParams,
+    prefix: Vec<Point>,
+    stats: GrowthStats,
+) -> Result<TunableGrowth, GrowthError> {
+    let (n, seed, law, radii) = (
+        params.final_size() as usize,
+        params.seed,
+        law(params),
+        tunable_radii(params),
+    );
+    match params.tunable_method() {
+        TunableMethod::Pc => TunableGrowth::grow_from(n, seed, law, radii, prefix, stats),
+        TunableMethod::Cc => {
+            let subcluster = usize::try_from(params.subcluster_monomers()).unwrap_or(usize::MAX);
+            TunableGrowth::grow_cc_from(n, seed, law, radii, subcluster, prefix, stats)
+        }
+    }
+}
+
 /// A growth run in progress (see the module documentation).
 pub struct Growth {
     params: GrowthParams,
@@ -107,14 +130,9 @@ impl Growth {
         let started = Instant::now();
         let engine = match params.mode {
             GrowthMode::Cca => Engine::Cca(CcaGrowth::start(CcaRun::of(params))),
-            GrowthMode::Tunable => Engine::Tunable(TunableGrowth::grow_from(
-                params.final_size() as usize,
-                params.seed,
-                law(params),
-                tunable_radii(params),
-                Vec::new(),
-                GrowthStats::default(),
-            )?),
+            GrowthMode::Tunable => {
+                Engine::Tunable(tunable_engine(params, Vec::new(), GrowthStats::default())?)
+            }
             GrowthMode::Pca | GrowthMode::Bam1 | GrowthMode::Bam2 | GrowthMode::Hierarchical => {
                 Engine::Sequential(Box::new(SequentialGrowth::start(sequential_run(params))))
             }
@@ -148,14 +166,7 @@ impl Growth {
                 stats,
             )?),
             (GrowthMode::Tunable, None) if next_event == positions.len() as u64 => {
-                Engine::Tunable(TunableGrowth::grow_from(
-                    params.final_size() as usize,
-                    params.seed,
-                    law(&params),
-                    tunable_radii(&params),
-                    positions,
-                    stats,
-                )?)
+                Engine::Tunable(tunable_engine(&params, positions, stats)?)
             }
             (
                 GrowthMode::Pca | GrowthMode::Bam1 | GrowthMode::Bam2 | GrowthMode::Hierarchical,

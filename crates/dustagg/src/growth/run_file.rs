@@ -5,7 +5,8 @@
 //! reads a run the same way.
 
 use super::{
-    GasDrag, GrowthError, GrowthMode, GrowthParams, ProjectileKind, TrajectoryKind, WalkKind,
+    GasDrag, GrowthError, GrowthMode, GrowthParams, ProjectileKind, TrajectoryKind, TunableMethod,
+    WalkKind,
 };
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
@@ -65,6 +66,10 @@ pub struct RunFile {
     pub kf: Option<f64>,
     /// Tunable: geometric standard deviation of the lognormal monomer radii (1: equal).
     pub radius_sd: Option<f64>,
+    /// Tunable: `pc` (default: particle-cluster) or `cc` (FracVAL's cluster-cluster joins).
+    pub tunable_method: Option<String>,
+    /// Tunable `cc`: monomers per subcluster (default: FracVAL's, 5 to 50).
+    pub subcluster_size: Option<u64>,
 }
 
 /// Why a run file cannot be read: the TOML parser's complaint and the line it is about.
@@ -151,6 +156,8 @@ impl RunFile {
             df: self.df.or(other.df),
             kf: self.kf.or(other.kf),
             radius_sd: self.radius_sd.or(other.radius_sd),
+            tunable_method: self.tunable_method.or(other.tunable_method),
+            subcluster_size: self.subcluster_size.or(other.subcluster_size),
         }
     }
 
@@ -211,6 +218,10 @@ impl RunFile {
             None if trajectory == Some(TrajectoryKind::Brownian) => Some(WalkKind::Jumps),
             walk => walk,
         };
+        let methods = [("pc", TunableMethod::Pc), ("cc", TunableMethod::Cc)];
+        // `pc`, the method of files written before the field existed, is stored as no field.
+        let tunable_method = named("tunable_method", &self.tunable_method, &methods)?
+            .filter(|m| *m != TunableMethod::Pc);
         let params = GrowthParams {
             mode,
             n: self.n,
@@ -229,6 +240,8 @@ impl RunFile {
             df: self.df,
             kf: self.kf,
             radius_sd: self.radius_sd,
+            tunable_method,
+            subcluster_size: self.subcluster_size,
         };
         params.validate()?;
         Ok(params)
@@ -298,6 +311,34 @@ mod tests {
         assert_eq!(
             bad("mode = \"pca\"\nn = 10\nthreads = 0\n"),
             GrowthError::Zero { field: "threads" }
+        );
+    }
+
+    #[test]
+    fn the_tunable_method_is_pc_unless_cc_is_named() {
+        let law = "mode = \"tunable\"\nn = 100\ndf = 1.8\nkf = 1.3\n";
+        let read = |extra: &str| RunFile::parse(&format!("{law}{extra}")).unwrap().params();
+        let pc = GrowthParams::tunable(100, 1.8, 1.3, DEFAULT_SEED);
+        assert_eq!(read("").unwrap(), pc);
+        assert_eq!(read("tunable_method = \"pc\"\n").unwrap(), pc);
+        assert_eq!(
+            read("tunable_method = \"cc\"\nsubcluster_size = 20\n").unwrap(),
+            pc.with_cluster_cluster(Some(20))
+        );
+        assert_eq!(
+            read("subcluster_size = 20\n").unwrap_err(),
+            GrowthError::SubclusterWithoutCc
+        );
+        assert!(matches!(
+            read("tunable_method = \"fracval\"\n").unwrap_err(),
+            GrowthError::UnknownName {
+                field: "tunable_method",
+                ..
+            }
+        ));
+        assert_eq!(
+            read("tunable_method = \"cc\"\nsubcluster_size = 1\n").unwrap_err(),
+            GrowthError::BadSubclusterSize { value: 1 }
         );
     }
 

@@ -136,6 +136,43 @@ impl TunableGrowth {
         })
     }
 
+    /// The cluster-cluster run (`tunable_cc`) of `n` monomers following `law` from `seed`,
+    /// with subclusters of `subcluster` monomers, continued from its first monomers `prefix`
+    /// with the statistics `stats` they had. The run is grown from its start (the joins make
+    /// every monomer depend on the whole run) and the checkpoint's monomers must be its own.
+    pub(crate) fn grow_cc_from(
+        n: usize,
+        seed: u64,
+        law: FractalLaw,
+        radii: Option<Vec<Real>>,
+        subcluster: usize,
+        prefix: Vec<Point>,
+        stats: GrowthStats,
+    ) -> Result<Self, GrowthError> {
+        if prefix.len() > n || radii.as_ref().is_some_and(|r| r.len() != n) {
+            return Err(GrowthError::BadCheckpoint {
+                reason: format!("{} monomers of a tunable run of {n}", prefix.len()),
+            });
+        }
+        let resumed_at = prefix.len();
+        let (positions, radii, mut trajectories) =
+            super::tunable_cc::grow(n, seed, law, radii, subcluster)?;
+        if positions[..resumed_at] != prefix[..] {
+            return Err(GrowthError::BadCheckpoint {
+                reason: "its monomers are not those of its run".to_string(),
+            });
+        }
+        trajectories.drain(..resumed_at);
+        Ok(Self {
+            positions,
+            radii,
+            done: resumed_at,
+            resumed_at,
+            resumed_stats: stats,
+            trajectories,
+        })
+    }
+
     /// Events (monomers) of the whole run.
     pub(crate) fn total_events(&self) -> u64 {
         self.positions.len() as u64
@@ -217,13 +254,26 @@ fn place_monodisperse(
     law: FractalLaw,
     prefix: Vec<Point>,
 ) -> Result<(Vec<Point>, Vec<u64>), GrowthError> {
+    place_monodisperse_with(n, law, prefix, &|k| {
+        event_stream(seed, StreamKind::Tunable, k as u64)
+    })
+}
+
+/// [`place_monodisperse`] with monomer `k` drawing from `stream(k)` (the subclusters of
+/// `tunable_cc` draw from their own streams).
+pub(super) fn place_monodisperse_with(
+    n: usize,
+    law: FractalLaw,
+    prefix: Vec<Point>,
+    stream: &dyn Fn(usize) -> crate::rng::EventRng,
+) -> Result<(Vec<Point>, Vec<u64>), GrowthError> {
     let mut body = Body::new(None, n);
     for p in &prefix {
         body.add_checked(*p, 1.0)?;
     }
     let mut trajectories = Vec::with_capacity(n - prefix.len());
     for k in prefix.len()..n {
-        let mut rng = event_stream(seed, StreamKind::Tunable, k as u64);
+        let mut rng = stream(k);
         let mut tries = 0;
         let x = body
             .place(k, 1.0, law, &mut rng, &mut tries, usize::MAX)
@@ -235,7 +285,7 @@ fn place_monodisperse(
 }
 
 /// Positions, radii in the order placed, and the placement tries of each monomer.
-type Placed = (Vec<Point>, Vec<Real>, Vec<u64>);
+pub(super) type Placed = (Vec<Point>, Vec<Real>, Vec<u64>);
 
 /// Places the `n` monomers of radii `radii`. Where the law cannot place monomer `k`, up to
 /// [`SWAP_TRIES`] later monomers, drawn from `k`'s stream, take its place (their radii swap),
@@ -244,13 +294,25 @@ fn place_polydisperse(
     n: usize,
     seed: u64,
     law: FractalLaw,
+    radii: Vec<Real>,
+) -> Result<Placed, GrowthError> {
+    place_polydisperse_with(n, law, radii, &|k| {
+        event_stream(seed, StreamKind::Tunable, k as u64)
+    })
+}
+
+/// [`place_polydisperse`] with monomer `k` drawing from `stream(k)`.
+pub(super) fn place_polydisperse_with(
+    n: usize,
+    law: FractalLaw,
     mut radii: Vec<Real>,
+    stream: &dyn Fn(usize) -> crate::rng::EventRng,
 ) -> Result<Placed, GrowthError> {
     let largest = radii.iter().copied().fold(0.0, Real::max);
     let mut body = Body::new(Some(largest), n);
     let mut trajectories = Vec::with_capacity(n);
     for k in 0..n {
-        let mut rng = event_stream(seed, StreamKind::Tunable, k as u64);
+        let mut rng = stream(k);
         let mut tries = 0;
         let mut swaps = 0;
         let x = loop {

@@ -90,7 +90,7 @@ impl Metadata {
             parameters: Some(*params),
             wall_time_s: Some(wall_time_s),
             stats: Some(*stats),
-            event_meaning: params.mode.event_meaning().to_string(),
+            event_meaning: params.event_meaning().to_string(),
             ..Self::imported(n)
         }
     }
