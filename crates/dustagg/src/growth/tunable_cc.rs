@@ -418,16 +418,13 @@ fn join_pair(
             };
             let index = fixed.index.as_ref().expect("built above");
             placed.clear();
-            let mut free = true;
-            for (k, p) in moving.positions.iter().enumerate() {
-                let x = sf.centre + c + rotation * (*p - sm.centre);
-                if index.overlaps(x, moving.radius(k)) {
-                    free = false;
-                    break;
-                }
-                placed.push(x);
-            }
-            if free {
+            placed.extend(
+                moving
+                    .positions
+                    .iter()
+                    .map(|p| sf.centre + c + rotation * (*p - sm.centre)),
+            );
+            if free_of(index, &placed, &moving, sf) {
                 return Ok(merge(fixed, moving, placed, tries));
             }
         }
@@ -435,6 +432,30 @@ fn join_pair(
     Err(format!(
         "no placement of {tries} tried ({PAIR_TRIES} monomer pairs, {SPIN_TRIES} turns each) with the centres {gamma:.3} apart is free of overlaps"
     ))
+}
+
+/// Whether the moving monomers at `placed` overlap none of the fixed cluster (index `index`,
+/// summary `sf`). A monomer farther from the fixed centre than the fixed cluster's reach plus
+/// its own radius cannot touch it and is not looked up; those within half the reach, where
+/// the fixed cluster is densest, are looked up first, so that most failing placements fail
+/// early.
+fn free_of(index: &Index, placed: &[Point], moving: &Cluster, sf: &Summary) -> bool {
+    let inner2 = (0.5 * sf.reach).powi(2);
+    for pass in 0..2 {
+        for (k, x) in placed.iter().enumerate() {
+            let a = moving.radius(k);
+            let d2 = (*x - sf.centre).length_squared();
+            let within = if pass == 0 {
+                d2 < inner2
+            } else {
+                d2 >= inner2 && d2 < (sf.reach + a).powi(2)
+            };
+            if within && index.overlaps(*x, a) {
+                return false;
+            }
+        }
+    }
+    true
 }
 
 /// One random placement of the moving cluster for the pair `i` (at `xi` from the fixed
