@@ -1,6 +1,7 @@
 //! Growth benchmark: wall time, ns per monomer and peak memory of BPCA, BCCA, BAM1, BAM2,
 //! tunable aggregates (`tunable`: D_f = 1.8, k_f = 1.3 of unit spheres; `poly`: the same law
-//! with lognormal monomers of sigma_g = 1.5), and of DLA and DLCA (Brownian walks of step
+//! with lognormal monomers of sigma_g = 1.5; `tunable-cc` and `poly-cc`: the same two built by
+//! cluster-cluster joins of subclusters, `tunable_method = "cc"`), and of DLA and DLCA (Brownian walks of step
 //! 1 r0, walked with first-passage jumps, or with every step for `dla-steps` and `dlca-steps`).
 //!
 //! `cargo bench -p dustagg --bench growth` runs the default sizes; arguments select cases,
@@ -36,6 +37,10 @@ fn main() {
             "tunable:100000",
             "poly:10000",
             "poly:100000",
+            "tunable-cc:10000",
+            "tunable-cc:100000",
+            "poly-cc:10000",
+            "poly-cc:100000",
         ]
         .map(String::from)
         .to_vec()
@@ -76,6 +81,12 @@ fn main() {
                 radius_sd: Some(1.5),
                 ..GrowthParams::tunable(n, 1.8, 1.3, 1)
             },
+            "tunable-cc" => GrowthParams::tunable(n, 1.8, 1.3, 1).with_cluster_cluster(None),
+            "poly-cc" => GrowthParams {
+                radius_sd: Some(1.5),
+                ..GrowthParams::tunable(n, 1.8, 1.3, 1)
+            }
+            .with_cluster_cluster(None),
             "dla" => brownian(GrowthMode::Pca, WalkKind::Jumps),
             "dla-steps" => brownian(GrowthMode::Pca, WalkKind::Steps),
             "dlca" => brownian(GrowthMode::Cca, WalkKind::Jumps),

@@ -295,8 +295,9 @@ def grow(run_file: Optional[PathLike] = None, *, mode: Optional[str] = None,
     default for Brownian runs, or "steps"), ``gas_density_g_cm3``,
     ``temperature_k``, ``r0_um``, and for "tunable" ``df`` and ``kf`` (the law
     ``N = kf (R_g / r0)^df``) and ``radius_sd`` (lognormal monomers of that geometric standard
-    deviation; the aggregate's ``radii``). ``run_file`` is a TOML run file whose fields these
-    override. ``threads`` never changes the result. The run releases the interpreter, and
+    deviation; the aggregate's ``radii``), ``tunable_method`` ("pc", the default, or "cc":
+    FracVAL's cluster-cluster joins) and ``subcluster_size`` ("cc" only). ``run_file`` is a
+    TOML run file whose fields these override. ``threads`` never changes the result. The run releases the interpreter, and
     Ctrl-C stops it with KeyboardInterrupt within about 0.1 s. Bad parameters raise
     :class:`dustagg.Error` (a ValueError) naming the field.
     """
