@@ -483,3 +483,81 @@ fn polydisperse_tunable_runs_keep_their_radii_through_analyze_export_and_view() 
         "--radius-sd",
     );
 }
+
+#[test]
+fn cluster_cluster_tunable_runs_follow_their_law_and_run_files_agree_with_flags() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let law = [
+        "--mode", "tunable", "--df", "1.8", "--kf", "1.3", "--n", "1500",
+    ];
+    let mut args = vec!["grow", "--tunable-method", "cc", "-o", "cc.npz"];
+    args.extend(law);
+    let output = dustagg(d, &args);
+    assert!(output.status.success(), "{}", stderr(&output));
+    std::fs::write(
+        d.join("run.toml"),
+        "mode = \"tunable\"\ndf = 1.8\nkf = 1.3\nn = 1500\ntunable_method = \"cc\"\n",
+    )
+    .unwrap();
+    let output = dustagg(d, &["grow", "run.toml", "-o", "file.npz"]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let member = |file: &str, name: &str| {
+        let mut zip = zip::ZipArchive::new(std::fs::File::open(d.join(file)).unwrap()).unwrap();
+        let mut bytes = Vec::new();
+        std::io::Read::read_to_end(&mut zip.by_name(name).unwrap(), &mut bytes).unwrap();
+        bytes
+    };
+    assert_eq!(
+        member("cc.npz", "positions.npy"),
+        member("file.npz", "positions.npy")
+    );
+    let output = dustagg(
+        d,
+        &["analyze", "cc.npz", "--json", "-", "--orientations", "4"],
+    );
+    assert!(output.status.success(), "{}", stderr(&output));
+    let json: serde_json::Value = serde_json::from_str(&stdout(&output)).unwrap();
+    let r_g = json["r_g"].as_f64().unwrap();
+    let target = (1500.0f64 / 1.3).powf(1.0 / 1.8);
+    assert!((r_g / target - 1.0).abs() < 1e-9, "{r_g} against {target}");
+    assert_eq!(json["parameters"]["tunable_method"], "cc");
+    // The particle-cluster run (no method named) is another aggregate.
+    let mut args = vec!["grow", "-o", "pc.npz"];
+    args.extend(law);
+    assert!(dustagg(d, &args).status.success());
+    assert_ne!(
+        member("cc.npz", "positions.npy"),
+        member("pc.npz", "positions.npy")
+    );
+    let mut args = vec!["grow", "--subcluster-size", "20", "-o", "x.npz"];
+    args.extend(law);
+    assert_refused(d, &args, "--subcluster-size");
+    let mut args = vec![
+        "grow",
+        "--tunable-method",
+        "cc",
+        "--subcluster-size",
+        "1",
+        "-o",
+        "x.npz",
+    ];
+    args.extend(law);
+    assert_refused(d, &args, "--subcluster-size");
+    let args = [
+        "grow",
+        "--mode",
+        "tunable",
+        "--tunable-method",
+        "cc",
+        "--df",
+        "2.5",
+        "--kf",
+        "1.6",
+        "--n",
+        "1000",
+        "-o",
+        "x.npz",
+    ];
+    assert_refused(d, &args, "stops at level 0");
+}

@@ -280,3 +280,21 @@ fn cluster_cluster_fields_are_checked() {
     );
     assert_eq!(error.field(), Some("df"));
 }
+
+#[test]
+fn parameters_without_a_method_are_particle_cluster() {
+    // Files and checkpoints written before the field existed store no method: they read as
+    // `pc`, and a `pc` run still writes no field.
+    let pc = GrowthParams::tunable(100, 1.8, 1.3, 1);
+    let json = serde_json::to_string(&pc).unwrap();
+    assert!(
+        !json.contains("tunable_method") && !json.contains("subcluster"),
+        "{json}"
+    );
+    let read: GrowthParams = serde_json::from_str(&json).unwrap();
+    assert_eq!(read.tunable_method(), dustagg::growth::TunableMethod::Pc);
+    let cc = pc.with_cluster_cluster(Some(20));
+    let json = serde_json::to_string(&cc).unwrap();
+    assert!(json.contains("\"tunable_method\":\"cc\""), "{json}");
+    assert_eq!(serde_json::from_str::<GrowthParams>(&json).unwrap(), cc);
+}
