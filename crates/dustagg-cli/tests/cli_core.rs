@@ -522,6 +522,8 @@ fn cluster_cluster_tunable_runs_follow_their_law_and_run_files_agree_with_flags(
     let target = (1500.0f64 / 1.3).powf(1.0 / 1.8);
     assert!((r_g / target - 1.0).abs() < 1e-9, "{r_g} against {target}");
     assert_eq!(json["parameters"]["tunable_method"], "cc");
+    // Prefixes are not growth stages here: no fractal fit is reported.
+    assert!(json["df"].is_null(), "{}", json["df"]);
     // The particle-cluster run (no method named) is another aggregate.
     let mut args = vec!["grow", "-o", "pc.npz"];
     args.extend(law);

@@ -112,7 +112,7 @@ pub fn file_report(
     let params = file.metadata.parameters;
     let fractal = params
         .as_ref()
-        .map_or_else(FractalMethod::default, |p| FractalMethod::for_mode(p.mode));
+        .map_or_else(FractalMethod::default, FractalMethod::for_params);
     let report_options = ReportOptions {
         bins: options.bins,
         fractal,

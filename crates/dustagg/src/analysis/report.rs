@@ -70,6 +70,18 @@ impl FractalMethod {
     }
 }
 
+impl FractalMethod {
+    /// [`FractalMethod::for_mode`] for the run `params`, except that cluster-cluster tunable
+    /// aggregates (`tunable_method = "cc"`) are not fitted: their prefixes are not the
+    /// aggregate at stages of its growth, and their blocks follow the law by construction.
+    pub fn for_params(params: &crate::growth::GrowthParams) -> Self {
+        match (params.mode, params.tunable_method()) {
+            (GrowthMode::Tunable, crate::growth::TunableMethod::Cc) => FractalMethod::Skip,
+            (mode, _) => Self::for_mode(mode),
+        }
+    }
+}
+
 impl Default for FractalMethod {
     /// The growth history, 32 stages per octave: for aggregates of unknown origin and every
     /// mode but CCA.
