@@ -109,7 +109,7 @@ fn tunable_engine(
         TunableMethod::Pc => TunableGrowth::grow_from(n, seed, law, radii, prefix, stats),
         TunableMethod::Cc => {
             let subcluster = usize::try_from(params.subcluster_monomers()).unwrap_or(usize::MAX);
-            TunableGrowth::grow_cc_from(n, seed, law, radii, subcluster, prefix, stats)
+            super::tunable_cc::grow_from(n, seed, law, radii, subcluster, prefix, stats)
         }
     }
 }

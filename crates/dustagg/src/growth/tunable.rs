@@ -108,56 +108,39 @@ impl TunableGrowth {
             });
         }
         let resumed_at = prefix.len();
-        let (positions, radii, trajectories) = match radii {
+        match radii {
             None => {
-                let (positions, tries) = place_monodisperse(n, seed, law, prefix)?;
-                (positions, None, tries)
+                let (positions, trajectories) = place_monodisperse(n, seed, law, prefix)?;
+                Ok(Self {
+                    positions,
+                    radii: None,
+                    done: resumed_at,
+                    resumed_at,
+                    resumed_stats: stats,
+                    trajectories,
+                })
             }
             Some(radii) => {
                 // Swaps make the radius of monomer k depend on every earlier placement: the
                 // run is regrown from its start and the checkpoint's monomers must agree.
-                let (positions, radii, mut tries) = place_polydisperse(n, seed, law, radii)?;
-                if positions[..resumed_at] != prefix[..] {
-                    return Err(GrowthError::BadCheckpoint {
-                        reason: "its monomers are not those of its run".to_string(),
-                    });
-                }
-                tries.drain(..resumed_at);
-                (positions, Some(radii), tries)
+                let (positions, radii, tries) = place_polydisperse(n, seed, law, radii)?;
+                Self::regrown((positions, Some(radii), tries), prefix, stats)
             }
-        };
-        Ok(Self {
-            positions,
-            radii,
-            done: resumed_at,
-            resumed_at,
-            resumed_stats: stats,
-            trajectories,
-        })
+        }
     }
 
-    /// The cluster-cluster run (`tunable_cc`) of `n` monomers following `law` from `seed`,
-    /// with subclusters of `subcluster` monomers, continued from its first monomers `prefix`
-    /// with the statistics `stats` they had. The run is grown from its start (the joins make
-    /// every monomer depend on the whole run) and the checkpoint's monomers must be its own.
-    pub(crate) fn grow_cc_from(
-        n: usize,
-        seed: u64,
-        law: FractalLaw,
-        radii: Option<Vec<Real>>,
-        subcluster: usize,
+    /// A run of which every monomer is placed (`positions`, `radii` as placed, the placement
+    /// tries of each), continued from its first monomers `prefix` with the statistics `stats`
+    /// they had: a run regrown from its start on resume (polydisperse swaps, and the joins of
+    /// `tunable_cc`, make each monomer depend on the whole run), whose checkpoint's monomers
+    /// must be its own.
+    pub(super) fn regrown(
+        (positions, radii, mut trajectories): (Vec<Point>, Option<Vec<Real>>, Vec<u64>),
         prefix: Vec<Point>,
         stats: GrowthStats,
     ) -> Result<Self, GrowthError> {
-        if prefix.len() > n || radii.as_ref().is_some_and(|r| r.len() != n) {
-            return Err(GrowthError::BadCheckpoint {
-                reason: format!("{} monomers of a tunable run of {n}", prefix.len()),
-            });
-        }
         let resumed_at = prefix.len();
-        let (positions, radii, mut trajectories) =
-            super::tunable_cc::grow(n, seed, law, radii, subcluster)?;
-        if positions[..resumed_at] != prefix[..] {
+        if positions.get(..resumed_at) != Some(&prefix[..]) {
             return Err(GrowthError::BadCheckpoint {
                 reason: "its monomers are not those of its run".to_string(),
             });

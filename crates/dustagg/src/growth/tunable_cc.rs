@@ -42,7 +42,8 @@
 //!   Subclusters are grown, and the joins of one level run, in parallel; each draws from its
 //!   own stream, so the bytes do not depend on the thread count.
 
-use super::tunable::{place_monodisperse_with, place_polydisperse_with, FractalLaw};
+use super::progress::GrowthStats;
+use super::tunable::{place_monodisperse_with, place_polydisperse_with, FractalLaw, TunableGrowth};
 use super::GrowthError;
 use crate::grid::SpatialGrid;
 use crate::math::{
@@ -69,7 +70,7 @@ pub const SUBCLUSTER_TRIES: u64 = 8;
 const AT_CENTRE: Real = 1e-9;
 
 /// Positions, radii (polydisperse runs) and placement tries of each monomer, in output order.
-pub(super) type Grown = (Vec<Point>, Option<Vec<Real>>, Vec<u64>);
+type Grown = (Vec<Point>, Option<Vec<Real>>, Vec<u64>);
 
 /// The overlap index of a fixed cluster.
 enum Index {
@@ -180,9 +181,30 @@ fn separation(law: FractalLaw, a: &Summary, b: &Summary) -> Option<Real> {
     (gamma2 > 0.0).then(|| gamma2.sqrt())
 }
 
+/// The cluster-cluster run of `n` monomers following `law` from `seed`, with subclusters of
+/// `subcluster` monomers, continued from its first monomers `prefix` (empty for a fresh run)
+/// with the statistics `stats` they had: grown from its start, the checkpoint's monomers
+/// checked against it ([`TunableGrowth::regrown`]).
+pub(crate) fn grow_from(
+    n: usize,
+    seed: u64,
+    law: FractalLaw,
+    radii: Option<Vec<Real>>,
+    subcluster: usize,
+    prefix: Vec<Point>,
+    stats: GrowthStats,
+) -> Result<TunableGrowth, GrowthError> {
+    if prefix.len() > n || radii.as_ref().is_some_and(|r| r.len() != n) {
+        return Err(GrowthError::BadCheckpoint {
+            reason: format!("{} monomers of a tunable run of {n}", prefix.len()),
+        });
+    }
+    TunableGrowth::regrown(grow(n, seed, law, radii, subcluster)?, prefix, stats)
+}
+
 /// Grows the `n` monomers of a cluster-cluster run with subclusters of `subcluster`
 /// monomers; `radii` as drawn (`None`: unit spheres).
-pub(super) fn grow(
+fn grow(
     n: usize,
     seed: u64,
     law: FractalLaw,
