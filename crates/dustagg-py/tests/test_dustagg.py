@@ -80,6 +80,18 @@ def test_from_positions_and_analyze_agree_with_dustagg_analyze(cli, tmp_path):
     assert a.r_g == theirs["r_g"] and a.phi_c == theirs["phi_c"]
 
 
+def test_cluster_cluster_tunable_runs_match_the_command_line(cli, tmp_path):
+    a = dustagg.grow(mode="tunable", n=600, df=1.8, kf=1.3, tunable_method="cc", seed=2)
+    out = tmp_path / "cc.npz"
+    done = cli("grow", "--mode", "tunable", "--n", "600", "--df", "1.8", "--kf", "1.3",
+               "--tunable-method", "cc", "--seed", "2", "-o", out)
+    assert done.returncode == 0, done.stderr
+    assert np.array_equal(bits(a.positions), bits(dustagg.load(out).positions))
+    assert abs(a.r_g / (600 / 1.3) ** (1 / 1.8) - 1) < 1e-9
+    with pytest.raises(dustagg.Error, match="subcluster_size"):
+        dustagg.grow(mode="tunable", n=600, df=1.8, kf=1.3, subcluster_size=20)
+
+
 def test_polydisperse_radii_are_a_numpy_array_that_round_trips(cli, tmp_path):
     a = dustagg.grow(mode="tunable", n=800, df=1.8, kf=1.3, radius_sd=1.5, seed=3)
     assert a.radii is not None and a.radii.dtype == np.float64 and a.radii.shape == (800,)
