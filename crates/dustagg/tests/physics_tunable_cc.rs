@@ -192,7 +192,11 @@ fn runs_repeat_on_any_thread_count_and_resume_bit_for_bit() {
         assert_eq!(one.stats, two.stats);
         let mut growth = Growth::start(&params).unwrap();
         assert_eq!(growth.advance(1100, &NoProgress), Advanced::Paused);
-        let mut resumed = Growth::resume(growth.snapshot()).unwrap();
+        // Through the checkpoint's bytes, as a file would carry it.
+        let bytes = dustagg::io::checkpoint_to_bytes(&growth.snapshot());
+        let checkpoint = dustagg::io::checkpoint_from_bytes(&bytes).unwrap();
+        assert_eq!(checkpoint.params(), &params);
+        let mut resumed = Growth::resume(checkpoint).unwrap();
         while resumed.advance(700, &NoProgress) != Advanced::Finished {}
         let resumed = resumed.finish().unwrap();
         assert_eq!(resumed.aggregate, one.aggregate);
