@@ -108,24 +108,44 @@ impl TunableGrowth {
             });
         }
         let resumed_at = prefix.len();
-        let (positions, radii, trajectories) = match radii {
+        match radii {
             None => {
-                let (positions, tries) = place_monodisperse(n, seed, law, prefix)?;
-                (positions, None, tries)
+                let (positions, trajectories) = place_monodisperse(n, seed, law, prefix)?;
+                Ok(Self {
+                    positions,
+                    radii: None,
+                    done: resumed_at,
+                    resumed_at,
+                    resumed_stats: stats,
+                    trajectories,
+                })
             }
             Some(radii) => {
                 // Swaps make the radius of monomer k depend on every earlier placement: the
                 // run is regrown from its start and the checkpoint's monomers must agree.
-                let (positions, radii, mut tries) = place_polydisperse(n, seed, law, radii)?;
-                if positions[..resumed_at] != prefix[..] {
-                    return Err(GrowthError::BadCheckpoint {
-                        reason: "its monomers are not those of its run".to_string(),
-                    });
-                }
-                tries.drain(..resumed_at);
-                (positions, Some(radii), tries)
+                let (positions, radii, tries) = place_polydisperse(n, seed, law, radii)?;
+                Self::regrown((positions, Some(radii), tries), prefix, stats)
             }
-        };
+        }
+    }
+
+    /// A run of which every monomer is placed (`positions`, `radii` as placed, the placement
+    /// tries of each), continued from its first monomers `prefix` with the statistics `stats`
+    /// they had: a run regrown from its start on resume (polydisperse swaps, and the joins of
+    /// `tunable_cc`, make each monomer depend on the whole run), whose checkpoint's monomers
+    /// must be its own.
+    pub(super) fn regrown(
+        (positions, radii, mut trajectories): (Vec<Point>, Option<Vec<Real>>, Vec<u64>),
+        prefix: Vec<Point>,
+        stats: GrowthStats,
+    ) -> Result<Self, GrowthError> {
+        let resumed_at = prefix.len();
+        if positions.get(..resumed_at) != Some(&prefix[..]) {
+            return Err(GrowthError::BadCheckpoint {
+                reason: "its monomers are not those of its run".to_string(),
+            });
+        }
+        trajectories.drain(..resumed_at);
         Ok(Self {
             positions,
             radii,
@@ -217,13 +237,26 @@ fn place_monodisperse(
     law: FractalLaw,
     prefix: Vec<Point>,
 ) -> Result<(Vec<Point>, Vec<u64>), GrowthError> {
+    place_monodisperse_with(n, law, prefix, &|k| {
+        event_stream(seed, StreamKind::Tunable, k as u64)
+    })
+}
+
+/// [`place_monodisperse`] with monomer `k` drawing from `stream(k)` (the subclusters of
+/// `tunable_cc` draw from their own streams).
+pub(super) fn place_monodisperse_with(
+    n: usize,
+    law: FractalLaw,
+    prefix: Vec<Point>,
+    stream: &dyn Fn(usize) -> crate::rng::EventRng,
+) -> Result<(Vec<Point>, Vec<u64>), GrowthError> {
     let mut body = Body::new(None, n);
     for p in &prefix {
         body.add_checked(*p, 1.0)?;
     }
     let mut trajectories = Vec::with_capacity(n - prefix.len());
     for k in prefix.len()..n {
-        let mut rng = event_stream(seed, StreamKind::Tunable, k as u64);
+        let mut rng = stream(k);
         let mut tries = 0;
         let x = body
             .place(k, 1.0, law, &mut rng, &mut tries, usize::MAX)
@@ -235,7 +268,7 @@ fn place_monodisperse(
 }
 
 /// Positions, radii in the order placed, and the placement tries of each monomer.
-type Placed = (Vec<Point>, Vec<Real>, Vec<u64>);
+pub(super) type Placed = (Vec<Point>, Vec<Real>, Vec<u64>);
 
 /// Places the `n` monomers of radii `radii`. Where the law cannot place monomer `k`, up to
 /// [`SWAP_TRIES`] later monomers, drawn from `k`'s stream, take its place (their radii swap),
@@ -244,13 +277,25 @@ fn place_polydisperse(
     n: usize,
     seed: u64,
     law: FractalLaw,
+    radii: Vec<Real>,
+) -> Result<Placed, GrowthError> {
+    place_polydisperse_with(n, law, radii, &|k| {
+        event_stream(seed, StreamKind::Tunable, k as u64)
+    })
+}
+
+/// [`place_polydisperse`] with monomer `k` drawing from `stream(k)`.
+pub(super) fn place_polydisperse_with(
+    n: usize,
+    law: FractalLaw,
     mut radii: Vec<Real>,
+    stream: &dyn Fn(usize) -> crate::rng::EventRng,
 ) -> Result<Placed, GrowthError> {
     let largest = radii.iter().copied().fold(0.0, Real::max);
     let mut body = Body::new(Some(largest), n);
     let mut trajectories = Vec::with_capacity(n);
     for k in 0..n {
-        let mut rng = event_stream(seed, StreamKind::Tunable, k as u64);
+        let mut rng = stream(k);
         let mut tries = 0;
         let mut swaps = 0;
         let x = loop {
