@@ -31,9 +31,10 @@
 //!   `sqrt(3/5) a_i`, which dustagg's point-centre `R_g` leaves out, as for equal monomers).
 //!   Monomer `k` touches `j` at `a_j + a_k`: the candidates are those within `a_j + a_k` of `G`,
 //!   the circle is that of radius `a_j + a_k` about `j`, and a point is free when it is at least
-//!   `a_i + a_k` (less 1e-9) from every monomer `i` ([`SphereGrid`]). Monomers keep the order of
-//!   their radii (no swapping, unlike FracVAL), so the radii depend on the seed alone and a
-//!   resume regenerates them; a large monomer the law cannot place fails the run, naming it.
+//!   `a_i + a_k` (less 1e-9) from every monomer `i` ([`SphereGrid`]). A monomer the law cannot
+//!   place swaps radii with a later one, as FracVAL does ([`place_polydisperse`]); a run that
+//!   fails within its first monomers starts again with others first; a resume regrows the run
+//!   and checks the checkpoint's monomers against it.
 //!
 //! Every monomer is placed when the run starts (or resumes, from its checkpoint's monomers:
 //! each event draws from its own stream, so the continuation is bit-identical), so a failure is
@@ -270,18 +271,61 @@ pub(super) fn place_monodisperse_with(
 /// Positions, radii in the order placed, and the placement tries of each monomer.
 pub(super) type Placed = (Vec<Point>, Vec<Real>, Vec<u64>);
 
+/// Restarts of a polydisperse run that fails within its first [`RESTART_BELOW`] monomers.
+const RESTARTS: u64 = 8;
+
+/// A polydisperse run that fails before this many monomers are placed is restarted (see
+/// [`place_polydisperse`]); a later failure is the law's, and is reported.
+const RESTART_BELOW: u64 = 16;
+
 /// Places the `n` monomers of radii `radii`. Where the law cannot place monomer `k`, up to
 /// [`SWAP_TRIES`] later monomers, drawn from `k`'s stream, take its place (their radii swap),
 /// as FracVAL does; returns the positions, the radii in the order placed and the tries.
+///
+/// Swaps cannot mend the first pair: two large first monomers can already be wider than the
+/// law allows three monomers to be (at `sigma_g = 1.5`, 1-6 runs of 32 per law of the
+/// feasibility grid stopped at 2 or 3 monomers, `D_f` 1.5-2.5, `k_f` 1.0-1.6). A run that fails
+/// within its first [`RESTART_BELOW`] monomers therefore starts again, up to [`RESTARTS`]
+/// times: attempt `a` draws monomer `k` from stream `a 2^32 + k` and rotates the radii left by
+/// `a`, so that other monomers come first. Attempt 0 is the run as it was before restarts
+/// existed (same bytes wherever it succeeds).
 fn place_polydisperse(
     n: usize,
     seed: u64,
     law: FractalLaw,
     radii: Vec<Real>,
 ) -> Result<Placed, GrowthError> {
-    place_polydisperse_with(n, law, radii, &|k| {
-        event_stream(seed, StreamKind::Tunable, k as u64)
-    })
+    let mut attempt = 0;
+    loop {
+        let mut mine = radii.clone();
+        mine.rotate_left((attempt as usize) % n.max(1));
+        let placed = place_polydisperse_with(n, law, mine, &|k| {
+            event_stream(seed, StreamKind::Tunable, (attempt << 32) + k as u64)
+        });
+        match placed {
+            Err(GrowthError::TunableInfeasible { placed, .. })
+                if placed < RESTART_BELOW && attempt + 1 < RESTARTS =>
+            {
+                attempt += 1;
+            }
+            Err(GrowthError::TunableInfeasible {
+                placed,
+                df,
+                kf,
+                reason,
+            }) if attempt > 0 => {
+                return Err(GrowthError::TunableInfeasible {
+                    placed,
+                    df,
+                    kf,
+                    reason: format!(
+                        "{reason} (in each of {RESTARTS} starts with other first monomers)"
+                    ),
+                })
+            }
+            other => return other,
+        }
+    }
 }
 
 /// [`place_polydisperse`] with monomer `k` drawing from `stream(k)`.
@@ -688,6 +732,41 @@ mod tests {
         assert_eq!(placed, sorted);
         let r_g = crate::mass::radius_of_gyration(&run.positions);
         assert!((r_g / law.radius_of_gyration(1500) - 1.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_run_whose_first_monomers_cannot_follow_the_law_restarts() {
+        // Seed 15 at D_f = 1.8, k_f = 1.3, sigma_g = 1.5: the first start stops at two
+        // monomers, whatever the swaps; a restart with other first monomers grows.
+        let law = FractalLaw { df: 1.8, kf: 1.3 };
+        let drawn = crate::growth::radii::lognormal_radii(15, 1024, 1.5);
+        let first = place_polydisperse_with(1024, law, drawn.clone(), &|k| {
+            event_stream(15, StreamKind::Tunable, k as u64)
+        });
+        assert!(
+            matches!(first, Err(GrowthError::TunableInfeasible { placed, .. }) if placed < RESTART_BELOW),
+            "{first:?}"
+        );
+        let run = TunableGrowth::grow_from(
+            1024,
+            15,
+            law,
+            Some(drawn.clone()),
+            Vec::new(),
+            GrowthStats::default(),
+        )
+        .unwrap();
+        let r_g = crate::mass::radius_of_gyration(&run.positions);
+        assert!((r_g / law.radius_of_gyration(1024) - 1.0).abs() < 1e-9);
+        let mut placed = run.radii().unwrap().to_vec();
+        placed.sort_by(Real::total_cmp);
+        let mut sorted = drawn;
+        sorted.sort_by(Real::total_cmp);
+        assert_eq!(placed, sorted);
+        let radii = run.radii().unwrap().to_vec();
+        let check =
+            crate::contact::check_sphere_contacts(&run.positions, Some(&radii), 1e-9).unwrap();
+        assert!(check.is_valid(1024, 1e-9), "{check:?}");
     }
 
     #[test]
