@@ -93,7 +93,7 @@ impl Block {
             .offsets
             .get(rank + 1)
             .map_or(self.entries.len(), |&o| o as usize);
-        self.entries.insert(end, entry);
+        insert_with_little_slack(&mut self.entries, end, entry);
         self.offsets[rank + 1..].iter_mut().for_each(|o| *o += 1);
     }
 }
@@ -111,6 +111,17 @@ struct DenseBlock {
     starts: [u16; CELLS_PER_BLOCK + 1],
     near: [u64; NEAR_WORDS],
     entries: Vec<Entry>,
+}
+
+/// Inserts `entry` at `at`, growing a full vector by an eighth (at least 8 entries) rather
+/// than doubling it: a block's entries are most of the grid's memory, and doubling leaves a
+/// quarter of them unused on average. Inserting already shifts the block's tail, so the more
+/// frequent reallocations cost little.
+fn insert_with_little_slack(entries: &mut Vec<Entry>, at: usize, entry: Entry) {
+    if entries.len() == entries.capacity() {
+        entries.reserve_exact((entries.len() / 8).max(8));
+    }
+    entries.insert(at, entry);
 }
 
 /// Monomers from which a sparse block becomes a [`DenseBlock`], by default.
@@ -320,7 +331,7 @@ impl SpatialGrid {
             if block.entries.len() >= u16::MAX as usize {
                 return Err(GridFull);
             }
-            block.entries.insert(block.starts[c + 1] as usize, entry);
+            insert_with_little_slack(&mut block.entries, block.starts[c + 1] as usize, entry);
             block.starts[c + 1..].iter_mut().for_each(|s| *s += 1);
         } else {
             let block = &mut self.blocks[b as usize];
