@@ -61,12 +61,12 @@ struct ProjectedBins {
 impl ProjectedBins {
     fn new(targets: &[Point], direction: Vector) -> Self {
         let (e1, e2) = orthonormal_basis(direction);
-        let projected: Vec<(Real, Real)> = targets.iter().map(|c| (c.dot(e1), c.dot(e2))).collect();
+        let project = |c: &Point| (c.dot(e1), c.dot(e2));
         let (mut low, mut high) = (
             (Real::INFINITY, Real::INFINITY),
             (Real::NEG_INFINITY, Real::NEG_INFINITY),
         );
-        for &(u, v) in &projected {
+        for (u, v) in targets.iter().map(project) {
             low = (low.0.min(u), low.1.min(v));
             high = (high.0.max(u), high.1.max(v));
         }
@@ -77,6 +77,7 @@ impl ProjectedBins {
         let bin_size = (CONTACT_DISTANCE + SELECTION_MARGIN).max(extent / budget.sqrt());
         let columns = ((high.0 - low.0) / bin_size).floor() as usize + 1;
         let rows = ((high.1 - low.1) / bin_size).floor() as usize + 1;
+        let count = columns * rows;
         let mut bins = Self {
             e1,
             e2,
@@ -84,21 +85,32 @@ impl ProjectedBins {
             bin_size,
             columns,
             rows,
-            starts: vec![0; columns * rows + 1],
+            // One more than the finished table: the counting sort below counts bin `k` at
+            // `k + 2`, so that after the prefix sum `starts[k + 1]` is where bin `k` begins,
+            // and filling it there leaves `starts[k + 1]` where bin `k + 1` begins.
+            starts: vec![0; count + 2],
             order: vec![0; targets.len()],
         };
-        let keys: Vec<usize> = projected.iter().map(|&(u, v)| bins.bin_of(u, v)).collect();
+        // At most 4 N + 64 bins: u32 keys for any N the index type allows.
+        let keys: Vec<u32> = targets
+            .iter()
+            .map(|c| {
+                let (u, v) = project(c);
+                bins.bin_of(u, v) as u32
+            })
+            .collect();
         for &k in &keys {
-            bins.starts[k + 1] += 1;
+            bins.starts[k as usize + 2] += 1;
         }
-        for b in 0..columns * rows {
-            bins.starts[b + 1] += bins.starts[b];
+        for b in 1..count + 2 {
+            bins.starts[b] += bins.starts[b - 1];
         }
-        let mut fill = bins.starts.clone();
         for (i, &k) in keys.iter().enumerate() {
-            bins.order[fill[k] as usize] = i as u32;
-            fill[k] += 1;
+            let cursor = &mut bins.starts[k as usize + 1];
+            bins.order[*cursor as usize] = i as u32;
+            *cursor += 1;
         }
+        bins.starts.truncate(count + 1);
         bins
     }
 
