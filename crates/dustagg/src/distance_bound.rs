@@ -144,6 +144,24 @@ impl Level {
     }
 }
 
+/// A bound read at a point, with what later insertions could change it: inserting a point `c`
+/// with `|c - p|_inf >= reach` leaves every cell distance the query read (a cell's distance
+/// `d` only drops for a point fewer than `d` cells away along every axis, and `d s` apart
+/// along one axis puts the cells `d` apart), and inserting a point inside the bounding box
+/// leaves the box; if `outside` is false the point lies in the box, whose distance (zero)
+/// no insertion changes. Both together leave `value` bit for bit (the speculative Brownian
+/// walks of `growth::speculation`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Probe {
+    /// The lower bound ([`DistanceBound::lower_bound`]).
+    pub value: Real,
+    /// Chebyshev radius about the query point within which an insertion may change `value`.
+    pub reach: Real,
+    /// Whether the point lay outside the bounding box (an insertion that grows the box may
+    /// then change `value`).
+    pub outside: bool,
+}
+
 /// A lower bound on the distance to the nearest of a growing set of points (module docs).
 #[derive(Clone, Debug)]
 pub struct DistanceBound {
@@ -243,15 +261,32 @@ impl DistanceBound {
     /// [`DistanceBound::lower_bound`], remembering the blocks it reads in `cache` (which must
     /// not outlive an insertion: blocks are created by inserting).
     pub fn lower_bound_cached(&self, p: Point, cache: &mut BoundCache) -> Real {
+        self.probe(p, cache).value
+    }
+
+    /// [`DistanceBound::lower_bound_cached`] with what later insertions could change it
+    /// ([`Probe`]).
+    #[inline]
+    pub fn probe(&self, p: Point, cache: &mut BoundCache) -> Probe {
         if self.len == 0 {
-            return Real::INFINITY;
+            return Probe {
+                value: Real::INFINITY,
+                reach: Real::INFINITY,
+                outside: true,
+            };
         }
         // Rounding: bounds are shrunk by a relative 1e-12 so they never pass the true distance.
         const SHRINK: Real = 1.0 - 1e-12;
         let outside = (self.lower - p).max(p - self.upper).max(Point::ZERO);
         let mut best = outside.length() * SHRINK;
+        let mut reach: Real = 0.0;
+        let outside = best > 0.0;
         if !best.is_finite() {
-            return 0.0;
+            return Probe {
+                value: 0.0,
+                reach: Real::INFINITY,
+                outside: true,
+            };
         }
         // From the finest level that can beat the box up to the first level whose distance
         // is not capped (coarser levels rarely bound more, and any level is a valid bound).
@@ -265,6 +300,8 @@ impl DistanceBound {
                 Some(slot) => self.levels[k].distance_cached(cell, slot),
                 None => self.levels[k].distance(cell),
             };
+            // A point inserted `d` cells or more away (Chebyshev) leaves this cell's `d`.
+            reach = reach.max(Real::from(d) * s);
             if d > 0 {
                 let mut gap = s;
                 for (axis, x) in p.to_array().into_iter().enumerate() {
@@ -277,7 +314,16 @@ impl DistanceBound {
                 break;
             }
         }
-        best
+        Probe {
+            value: best,
+            reach,
+            outside,
+        }
+    }
+
+    /// The bounding box of the points (`lower > upper` when empty).
+    pub fn bounding_box(&self) -> (Point, Point) {
+        (self.lower, self.upper)
     }
 
     /// Bytes of memory held (capacity).

@@ -48,6 +48,7 @@
 
 use super::body::Projectile;
 use super::jumps::{FreeSpace, LastQuery};
+use super::speculation::Footprint;
 use super::steps::BrownianWalk;
 use crate::distance_bound::DistanceBound;
 use crate::grid::SpatialGrid;
@@ -173,6 +174,22 @@ pub(crate) fn arrive(
     walk: &BrownianWalk,
     rng: &mut EventRng,
 ) -> BrownianArrival {
+    arrive_traced(grid, bound, center, radius, projectile, walk, rng, &mut ())
+}
+
+/// [`arrive`], telling `footprint` every reading of the target it makes: each reading of the
+/// distance bound and each cast step (the speculative walks of [`super::speculation`]).
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn arrive_traced(
+    grid: &SpatialGrid,
+    bound: Option<&DistanceBound>,
+    center: Point,
+    radius: Real,
+    projectile: &Projectile,
+    walk: &BrownianWalk,
+    rng: &mut EventRng,
+    footprint: &mut impl Footprint,
+) -> BrownianArrival {
     let body = oriented(projectile, rng);
     let reach = radius + projectile.radius + CONTACT_DISTANCE;
     let (spheres, mut walker, (mut direction, mut length)) = start(rng, center, reach, walk);
@@ -192,10 +209,16 @@ pub(crate) fn arrive(
         let distance = (walker - center).length();
         // With jumps, the last distance bound also shows steps that cannot touch.
         let clear = walk.jumps && last.free_at(walker) - free.contact > length + REACH_SLACK;
-        let hit = if clear || distance - length > reach + REACH_SLACK {
+        let hit = if distance - length > reach + REACH_SLACK {
             None
         } else {
-            cast_body(grid, &body, walker, direction, length, center, radius + 2.0)
+            // A step the bound clears reads the target too: with a smaller bound it is cast.
+            footprint.cast(walker, direction, length);
+            if clear {
+                None
+            } else {
+                cast_body(grid, &body, walker, direction, length, center, radius + 2.0)
+            }
         };
         if let Some(t) = hit {
             walker += direction * t;
@@ -208,7 +231,7 @@ pub(crate) fn arrive(
         }
         walker += direction * length;
         if walk.jumps {
-            jumps += free.jump(rng, &mut walker, spheres.1, &mut last);
+            jumps += free.jump(rng, &mut walker, spheres.1, &mut last, footprint);
         }
         (direction, length) = next_step(rng, center, spheres, &mut walker, walk, |_| {});
     }

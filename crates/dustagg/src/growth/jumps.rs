@@ -40,7 +40,8 @@
 //! sum as one rotation neglects the non-commutation of the many small turns, a second-order
 //! effect for small turns and none once the orientation is uniform.
 
-use crate::distance_bound::{BoundCache, DistanceBound};
+use super::speculation::Footprint;
+use crate::distance_bound::{BoundCache, DistanceBound, Probe};
 use crate::math::{random_rotation, random_unit_vector, Point, Real, Rotation};
 use crate::motion::{thermal_angular_velocity, ThermalBody};
 use crate::rng::EventRng;
@@ -99,50 +100,60 @@ pub(crate) struct FreeSpace<'a> {
 }
 
 impl FreeSpace<'_> {
-    /// A lower bound on the distance from `p` to every target monomer.
-    fn free_distance(&self, p: Point, cache: &mut BoundCache) -> Real {
+    /// A lower bound on the distance from `p` to every target monomer, and the reading of the
+    /// bound it took (`None` where the bounding sphere alone decides).
+    pub(crate) fn free_distance(&self, p: Point, cache: &mut BoundCache) -> (Real, Option<Probe>) {
         let sphere = (p - self.center).length() - self.radius;
         let threshold = self.contact + (MIN_JUMP_STEPS + 1.0) * self.step;
         // Asking the bound only helps when the sphere alone does not allow a jump.
         if sphere >= threshold {
-            sphere
+            (sphere, None)
         } else {
             match self.bound {
-                Some(bound) => sphere.max(bound.lower_bound_cached(p, cache)),
-                None => sphere,
+                Some(bound) => {
+                    let probe = bound.probe(p, cache);
+                    (sphere.max(probe.value), Some(probe))
+                }
+                None => (sphere, None),
             }
         }
     }
 
     /// The radius of a jump from free distance `free` (`None`: walk steps).
-    fn radius_from(&self, free: Real) -> Option<Real> {
+    pub(crate) fn radius_from(&self, free: Real) -> Option<Real> {
         let rho = free - self.contact - self.step;
         (rho >= MIN_JUMP_STEPS * self.step).then_some(rho)
     }
 
     /// The radius of the jump the walker at `p` may make (`None`: walk steps).
     pub(crate) fn jump_radius(&self, p: Point) -> Option<Real> {
-        self.radius_from(self.free_distance(p, &mut BoundCache::default()))
+        self.radius_from(self.free_distance(p, &mut BoundCache::default()).0)
     }
 
     /// Jumps the walker at `walker` while it is free, at most until it passes `outer` from
     /// the centre (where the walk returns it). Asks the bound again only after the walker
-    /// moved `REQUERY` from where it last allowed no jump. Returns the jumps made.
+    /// moved `REQUERY` from where it last allowed no jump. Returns the jumps made; the bound's
+    /// readings go to `footprint`.
     pub(crate) fn jump(
         &self,
         rng: &mut EventRng,
         walker: &mut Point,
         outer: Real,
         last: &mut LastQuery,
+        footprint: &mut impl Footprint,
     ) -> u64 {
         let mut jumps = 0;
         if (*walker - last.at).length_squared() < REQUERY * REQUERY {
             return 0;
         }
         loop {
-            let free = self.free_distance(*walker, &mut last.cache);
+            let (free, probe) = self.free_distance(*walker, &mut last.cache);
             (last.at, last.free) = (*walker, free);
-            let Some(rho) = self.radius_from(free) else {
+            let rho = self.radius_from(free);
+            if let Some(probe) = probe {
+                footprint.query(*walker, probe, free, rho.is_some());
+            }
+            let Some(rho) = rho else {
                 return jumps;
             };
             *walker += random_unit_vector(rng) * rho;

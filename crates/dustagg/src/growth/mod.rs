@@ -17,6 +17,7 @@
 //! | `steps` | Brownian step lengths: fixed, or from the gas ([`GasDrag`]) |
 //! | `progress`, `trials` | [`Progress`], stopping, [`GrowthStats`]; first-success search |
 //! | `body`, `target`, `migration` | [`Projectile`] and [`ProjectileSource`]; the growing target; BAM1/BAM2 migration |
+//! | `speculation` | what a Brownian walk read of its target, and whether monomers added since change it |
 //! | `jumps` | first-passage jumps of Brownian walks across free space (walk-on-spheres) |
 //! | [`brownian`] | Brownian walks onto a fixed or a spinning target |
 //! | `arrival` | one arrival of sequential growth: straight or spinning, with migration |
@@ -40,6 +41,7 @@ mod radii;
 mod run;
 pub mod run_file;
 mod sequential;
+mod speculation;
 mod steps;
 mod target;
 mod trials;

@@ -20,16 +20,20 @@
 pub(crate) use super::arrival::SequentialRun;
 use super::arrival::{arrive, arrive_spinning, Arrival, Placed};
 use super::body::Projectile;
+use super::jumps::FreeSpace;
 use super::migration::{migrate, Migration, MIGRATION_REACH};
 use super::progress::{Advanced, GrowthStats, Progress};
-use super::steps::{drag_body, DragBody};
+use super::speculation::{Suspects, Trace};
+use super::steps::{drag_body, BrownianSteps, BrownianWalk, DragBody};
 use super::target::{GrowingTarget, TargetBookkeeping};
 use super::{GrowthError, Stop};
 use crate::aggregate::Aggregate;
+use crate::math::CONTACT_DISTANCE;
 use crate::math::{Point, Real};
 use crate::rng::event_stream;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Mutex;
 
 /// Largest number of arrivals computed speculatively at once.
 const MAX_BATCH: usize = 128;
@@ -80,6 +84,9 @@ impl EventLog {
     }
 }
 
+pub(crate) static SPEC: [std::sync::atomic::AtomicU64; 8] =
+    [const { std::sync::atomic::AtomicU64::new(0) }; 8];
+
 /// A sequential run in progress: the target, the event of each monomer, the statistics and
 /// the next event to run.
 struct Growing {
@@ -89,6 +96,8 @@ struct Growing {
     next_event: u64,
     /// Monomers near a migrating monomer's first contact.
     scratch: Vec<(u32, Point)>,
+    /// Traces of speculative Brownian walks, kept for their buffers.
+    traces: Mutex<Vec<Trace>>,
 }
 
 impl Growing {
@@ -156,6 +165,132 @@ impl Growing {
             }
         };
         self.commit(progress, &members, counts, j);
+    }
+
+    /// Runs a batch of up to `batch` Brownian events (steps of one fixed length onto the fixed
+    /// target) speculatively in parallel against the target as it is, and commits them in
+    /// order. An arrival is kept if no monomer committed since its snapshot changes any
+    /// reading of the target its walk made ([`super::speculation`]), else it is walked again
+    /// on the target as it is then; the batch stops early when the launch sphere changes, as
+    /// every later walk depends on it.
+    fn step_brownian_batch(
+        &mut self,
+        run: &SequentialRun,
+        progress: &dyn Progress,
+        walk: &BrownianWalk,
+        batch: u64,
+    ) {
+        let j = self.next_event;
+        let target = &self.target;
+        let traces = &self.traces;
+        let (center, radius) = target.bounding_sphere();
+        let bound = target.distance_bound();
+        // Without a bound no reading is made; an infinite box then never counts as grown.
+        let bound_box = bound.map_or(
+            (
+                Point::splat(Real::NEG_INFINITY),
+                Point::splat(Real::INFINITY),
+            ),
+            |b| b.bounding_box(),
+        );
+        let walked: Vec<(Projectile, super::brownian::BrownianArrival, Trace)> = (j..j + batch)
+            .into_par_iter()
+            .map(|i| {
+                let projectile = run.source.projectile(i);
+                let mut rng = event_stream(run.seed, run.kind, i);
+                let spare = traces.lock().ok().and_then(|mut pool| pool.pop());
+                let mut trace = match spare {
+                    Some(trace) => trace.reset(projectile.radius),
+                    None => Trace::new(projectile.radius),
+                };
+                let arrival = super::brownian::arrive_traced(
+                    target.grid(),
+                    bound,
+                    center,
+                    radius,
+                    &projectile,
+                    walk,
+                    &mut rng,
+                    &mut trace,
+                );
+                trace.finish();
+                (projectile, arrival, trace)
+            })
+            .collect();
+        // Each walk checked, in parallel, against the speculative arrivals before it (these
+        // are the committed ones until the first walk is made again): `None` if a cast may
+        // change, else the bound readings to read again once those arrivals are committed.
+        let speculative: Vec<Point> = walked
+            .iter()
+            .flat_map(|(_, a, _)| a.members.iter().copied())
+            .collect();
+        let mut firsts = Vec::with_capacity(walked.len());
+        let mut count = 0;
+        for (_, a, _) in &walked {
+            firsts.push(count);
+            count += a.members.len();
+        }
+        let suspects: Vec<Option<Suspects>> = walked
+            .par_iter()
+            .zip(&firsts)
+            .map(|((_, _, trace), &first)| trace.suspects(&speculative[..first], bound_box))
+            .collect();
+        SPEC[0].fetch_add(1, Ordering::Relaxed);
+        SPEC[1].fetch_add(batch, Ordering::Relaxed);
+        let mut added: Vec<Point> = Vec::new();
+        let mut speculation_holds = true;
+        for ((i, (projectile, arrival, trace)), suspects) in (j..).zip(walked).zip(suspects) {
+            if self.target.bounding_sphere() != (center, radius) {
+                break;
+            }
+            SPEC[2].fetch_add(1, Ordering::Relaxed);
+            let bound_now = self.target.distance_bound();
+            if speculation_holds {
+                if suspects.is_none() {
+                    SPEC[4].fetch_add(1, Ordering::Relaxed);
+                } else if let Some(s) = &suspects {
+                    SPEC[5].fetch_add(s.len() as u64, Ordering::Relaxed);
+                }
+            }
+            let free = FreeSpace {
+                bound: bound_now,
+                center,
+                radius,
+                contact: projectile.radius + CONTACT_DISTANCE,
+                step: walk.mean_free_path,
+            };
+            let keep = if speculation_holds {
+                suspects.is_some_and(|s| trace.readings_hold(&s, &free))
+            } else {
+                trace.holds_with(&added, bound_box, &free)
+            };
+            let arrival = if keep {
+                arrival
+            } else {
+                SPEC[3].fetch_add(1, Ordering::Relaxed);
+                speculation_holds = false;
+                let mut rng = event_stream(run.seed, run.kind, i);
+                super::brownian::arrive(
+                    self.target.grid(),
+                    bound_now,
+                    center,
+                    radius,
+                    &projectile,
+                    walk,
+                    &mut rng,
+                )
+            };
+            self.commit(
+                progress,
+                &arrival.members,
+                (arrival.steps, arrival.jumps),
+                i,
+            );
+            added.extend_from_slice(&arrival.members);
+            if let Ok(mut pool) = self.traces.lock() {
+                pool.push(trace);
+            }
+        }
     }
 
     /// A speculative arrival whose migration is checked against the monomers `added` since its
@@ -288,6 +423,7 @@ impl SequentialGrowth {
             stats: GrowthStats::default(),
             next_event: 1,
             scratch: Vec::new(),
+            traces: Mutex::new(Vec::new()),
         };
         Self {
             run,
@@ -334,6 +470,7 @@ impl SequentialGrowth {
             stats: state.stats,
             next_event: state.next_event,
             scratch: Vec::new(),
+            traces: Mutex::new(Vec::new()),
         };
         Ok(Self {
             run,
@@ -403,7 +540,20 @@ impl SequentialGrowth {
             if progress.stop_requested() {
                 return Advanced::Stopped;
             }
-            if run.rotation || run.brownian.is_some() {
+            if let (Some(BrownianSteps::Fixed(walk)), false, true) = (
+                &run.brownian,
+                run.rotation,
+                rayon::current_num_threads() > 1 || std::env::var_os("FORCEB").is_some(),
+            ) {
+                // Walks onto the fixed target in speculative batches, as the ballistic ones.
+                let j = growing.next_event;
+                let cap: usize = std::env::var("BB")
+                    .ok()
+                    .and_then(|v| v.parse().ok())
+                    .unwrap_or(16);
+                let batch = ((j / 64) as usize).clamp(1, cap).min((limit - j) as usize) as u64;
+                growing.step_brownian_batch(run, progress, walk, batch);
+            } else if run.rotation || run.brownian.is_some() {
                 if ready.is_empty() {
                     ready = build(growing.next_event);
                 }
@@ -437,6 +587,7 @@ impl SequentialGrowth {
             }
         }
         if growing.next_event >= total {
+            eprintln!("SPEC batches {} walked {} committed {} rewalked {} castfail {} suspects {} jfail {} nfail {}", SPEC[0].load(Ordering::Relaxed), SPEC[1].load(Ordering::Relaxed), SPEC[2].load(Ordering::Relaxed), SPEC[3].load(Ordering::Relaxed), SPEC[4].load(Ordering::Relaxed), SPEC[5].load(Ordering::Relaxed), SPEC[6].load(Ordering::Relaxed), SPEC[7].load(Ordering::Relaxed));
             Advanced::Finished
         } else {
             Advanced::Paused
