@@ -110,7 +110,9 @@ impl Level {
         if self.distance(cell) == 0 {
             return true;
         }
-        let reach = CAP as i64;
+        // Cells `CAP` away keep `CAP` (no stored distance exceeds it), so only the `9^3`
+        // nearer ones are lowered, and blocks holding none of them are not created.
+        let reach = CAP as i64 - 1;
         let low = cell.map(|c| (c - reach) >> BLOCK_SHIFT);
         let high = cell.map(|c| (c + reach) >> BLOCK_SHIFT);
         for bz in low[2]..=high[2] {

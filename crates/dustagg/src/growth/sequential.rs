@@ -37,6 +37,11 @@ use std::sync::Mutex;
 
 /// Largest number of arrivals computed speculatively at once.
 const MAX_BATCH: usize = 128;
+/// Brownian arrivals walked speculatively at once, per thread: walks that read the same part of
+/// the target conflict more often in larger batches (each conflict is walked again, one at a
+/// time), and smaller ones leave threads idle at the end of a batch. Measured on DLA of
+/// 10^5 with two threads: 2% of the walks made again at 8 per batch, 4.5% at 16, 40% at 128.
+const BROWNIAN_BATCH_PER_THREAD: usize = 8;
 /// Events whose projectiles are built ahead, in parallel, while the events before them run
 /// one at a time (spinning or Brownian collisions): a projectile depends on its index alone.
 const PREFETCH: u64 = 16;
@@ -83,9 +88,6 @@ impl EventLog {
         }
     }
 }
-
-pub(crate) static SPEC: [std::sync::atomic::AtomicU64; 8] =
-    [const { std::sync::atomic::AtomicU64::new(0) }; 8];
 
 /// A sequential run in progress: the target, the event of each monomer, the statistics and
 /// the next event to run.
@@ -235,23 +237,13 @@ impl Growing {
             .zip(&firsts)
             .map(|((_, _, trace), &first)| trace.suspects(&speculative[..first], bound_box))
             .collect();
-        SPEC[0].fetch_add(1, Ordering::Relaxed);
-        SPEC[1].fetch_add(batch, Ordering::Relaxed);
         let mut added: Vec<Point> = Vec::new();
         let mut speculation_holds = true;
         for ((i, (projectile, arrival, trace)), suspects) in (j..).zip(walked).zip(suspects) {
             if self.target.bounding_sphere() != (center, radius) {
                 break;
             }
-            SPEC[2].fetch_add(1, Ordering::Relaxed);
             let bound_now = self.target.distance_bound();
-            if speculation_holds {
-                if suspects.is_none() {
-                    SPEC[4].fetch_add(1, Ordering::Relaxed);
-                } else if let Some(s) = &suspects {
-                    SPEC[5].fetch_add(s.len() as u64, Ordering::Relaxed);
-                }
-            }
             let free = FreeSpace {
                 bound: bound_now,
                 center,
@@ -267,7 +259,6 @@ impl Growing {
             let arrival = if keep {
                 arrival
             } else {
-                SPEC[3].fetch_add(1, Ordering::Relaxed);
                 speculation_holds = false;
                 let mut rng = event_stream(run.seed, run.kind, i);
                 super::brownian::arrive(
@@ -543,15 +534,13 @@ impl SequentialGrowth {
             if let (Some(BrownianSteps::Fixed(walk)), false, true) = (
                 &run.brownian,
                 run.rotation,
-                rayon::current_num_threads() > 1 || std::env::var_os("FORCEB").is_some(),
+                rayon::current_num_threads() > 1,
             ) {
                 // Walks onto the fixed target in speculative batches, as the ballistic ones.
                 let j = growing.next_event;
-                let cap: usize = std::env::var("BB")
-                    .ok()
-                    .and_then(|v| v.parse().ok())
-                    .unwrap_or(16);
-                let batch = ((j / 64) as usize).clamp(1, cap).min((limit - j) as usize) as u64;
+                let batch = ((j / 64) as usize)
+                    .clamp(1, BROWNIAN_BATCH_PER_THREAD * rayon::current_num_threads())
+                    .min((limit - j) as usize) as u64;
                 growing.step_brownian_batch(run, progress, walk, batch);
             } else if run.rotation || run.brownian.is_some() {
                 if ready.is_empty() {
@@ -587,7 +576,6 @@ impl SequentialGrowth {
             }
         }
         if growing.next_event >= total {
-            eprintln!("SPEC batches {} walked {} committed {} rewalked {} castfail {} suspects {} jfail {} nfail {}", SPEC[0].load(Ordering::Relaxed), SPEC[1].load(Ordering::Relaxed), SPEC[2].load(Ordering::Relaxed), SPEC[3].load(Ordering::Relaxed), SPEC[4].load(Ordering::Relaxed), SPEC[5].load(Ordering::Relaxed), SPEC[6].load(Ordering::Relaxed), SPEC[7].load(Ordering::Relaxed));
             Advanced::Finished
         } else {
             Advanced::Paused

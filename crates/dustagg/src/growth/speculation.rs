@@ -229,19 +229,11 @@ impl Trace {
         suspects.queries.iter().all(|&i| {
             let q = &self.queries[i as usize];
             let (now, _) = free.free_distance(q.at, &mut cache);
-            let ok = if q.jumped {
+            if q.jumped {
                 now.to_bits() == q.free.to_bits()
             } else {
                 free.radius_from(now).is_none()
-            };
-            if !ok {
-                if q.jumped {
-                    super::sequential::SPEC[6].fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                } else {
-                    super::sequential::SPEC[7].fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                }
             }
-            ok
         })
     }
 
@@ -262,12 +254,6 @@ impl Trace {
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Suspects {
     queries: Vec<u32>,
-}
-
-impl Suspects {
-    pub(crate) fn len(&self) -> usize {
-        self.queries.len()
-    }
 }
 
 impl Footprint for Trace {
@@ -296,6 +282,7 @@ impl Footprint for Trace {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::distance_bound::DistanceBound;
     use crate::rng::{event_stream, StreamKind};
     use rand::RngExt;
 
@@ -305,7 +292,7 @@ mod tests {
     #[test]
     fn probe_reach_keeps_the_reading() {
         let mut rng = event_stream(3, StreamKind::Analysis, 0);
-        let mut cloud = |n: usize, size: Real, rng: &mut crate::rng::EventRng| -> Vec<Point> {
+        let cloud = |n: usize, size: Real, rng: &mut crate::rng::EventRng| -> Vec<Point> {
             (0..n)
                 .map(|_| {
                     Point::new(rng.random(), rng.random(), rng.random()) * size
@@ -313,7 +300,9 @@ mod tests {
                 })
                 .collect()
         };
-        let mut checked = 0;
+        // Insertions the test lets change the reading, and some that do (the reach is not
+        // vacuous).
+        let (mut checked, mut changed) = (0, 0);
         for round in 0..40 {
             let points = cloud(20 + round * 5, 60.0, &mut rng);
             let bound = DistanceBound::from_points(&points);
@@ -332,17 +321,19 @@ mod tests {
                     let c = cloud(1, 90.0, &mut rng)[0];
                     let far = (c - p).abs().max_element() >= probe.reach + SLACK;
                     let in_box = c.cmpge(lower).all() && c.cmple(upper).all();
+                    let mut grown = bound.clone();
+                    grown.insert(c);
+                    let again = grown.probe(p, &mut BoundCache::default()).value;
                     if far && (in_box || !probe.outside) {
-                        let mut grown = bound.clone();
-                        grown.insert(c);
-                        let again = grown.probe(p, &mut BoundCache::default()).value;
                         assert_eq!(again.to_bits(), probe.value.to_bits(), "{p} {c}");
                         checked += 1;
+                    } else if again != probe.value {
+                        changed += 1;
                     }
                 }
             }
         }
-        assert!(checked > 1000, "{checked}");
+        assert!(checked > 1000 && changed > 100, "{checked} {changed}");
     }
 
     #[test]
