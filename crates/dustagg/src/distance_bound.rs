@@ -20,7 +20,7 @@
 //! of `8^3` (one byte each), hashed by their integer coordinates, so memory follows the
 //! volume within `CAP` cells of the monomers at each scale, not the bounding box.
 
-use crate::math::{Point, Real};
+use crate::math::{floor_i64, Point, Real};
 use rustc_hash::FxHashMap;
 
 /// Edge of a cell of the finest level, in r0.
@@ -183,13 +183,6 @@ impl Default for DistanceBound {
 /// The cell edge of level `k`.
 fn cell_size(k: usize) -> Real {
     FINEST_CELL * (1u64 << k) as Real
-}
-
-/// `floor(v)` as an integer, for `|v| < 1e15` (no libm call on baseline x86-64).
-#[inline]
-fn floor_i64(v: Real) -> i64 {
-    let t = v as i64;
-    t - i64::from((t as Real) > v)
 }
 
 /// The cell of `p` at level `k`, or `None` beyond the range of `i64` cells (such a point is

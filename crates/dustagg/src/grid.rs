@@ -13,7 +13,7 @@
 //! per cell, set when a monomer lies in the cell's 3x3x3 neighbourhood: ray casts skip absent
 //! blocks and cells whose bit is clear, which makes empty space cheap to cross.
 
-use crate::math::{Point, Real};
+use crate::math::{floor_i64, Point, Real};
 use rustc_hash::FxHashMap;
 
 /// Edge length of a grid cell, in units of `r0`.
@@ -152,9 +152,9 @@ fn block_key(block: CellCoord) -> u64 {
 /// The cell containing a point.
 pub(crate) fn cell_of(p: Point) -> CellCoord {
     [
-        (p.x / CELL_SIZE).floor() as i64,
-        (p.y / CELL_SIZE).floor() as i64,
-        (p.z / CELL_SIZE).floor() as i64,
+        floor_i64(p.x / CELL_SIZE),
+        floor_i64(p.y / CELL_SIZE),
+        floor_i64(p.z / CELL_SIZE),
     ]
 }
 

@@ -17,6 +17,14 @@ pub type Rotation = glam::DQuat;
 /// Distance between the centres of two touching monomers, in units of `r0`.
 pub const CONTACT_DISTANCE: Real = 2.0;
 
+/// `v.floor() as i64` for every `v` (saturating, NaN to 0), without the libm call that
+/// `floor` is on baseline x86-64: the truncation, one less where it rounded up.
+#[inline]
+pub(crate) fn floor_i64(v: Real) -> i64 {
+    let t = v as i64;
+    t.saturating_sub(i64::from((t as Real) > v))
+}
+
 /// A direction drawn uniformly on the unit sphere (Archimedes: `z` uniform in [-1, 1]).
 pub fn random_unit_vector<R: Rng + ?Sized>(rng: &mut R) -> Vector {
     let z = 2.0 * rng.random::<Real>() - 1.0;
@@ -78,6 +86,35 @@ mod tests {
     use super::*;
     use rand::SeedableRng;
     use rand_xoshiro::Xoshiro256PlusPlus;
+
+    #[test]
+    fn floor_i64_is_floor_as_i64_everywhere() {
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(2);
+        let mut values = vec![
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            -1.0,
+            1e15 + 0.5,
+            -1e15 - 0.5,
+            9.3e18,
+            -9.3e18,
+            -9.223372036854775808e18,
+            Real::INFINITY,
+            Real::NEG_INFINITY,
+            Real::NAN,
+            Real::MIN_POSITIVE,
+            -Real::MIN_POSITIVE,
+        ];
+        for _ in 0..10_000 {
+            let scale = (10.0 as Real).powi(rng.random_range(-3..19));
+            values.push((rng.random::<Real>() - 0.5) * scale);
+        }
+        for v in values {
+            assert_eq!(floor_i64(v), v.floor() as i64, "{v}");
+        }
+    }
 
     #[test]
     fn basis_is_orthonormal_for_many_directions() {

@@ -39,8 +39,8 @@ use std::sync::Mutex;
 const MAX_BATCH: usize = 128;
 /// Brownian arrivals walked speculatively at once, per thread: walks that read the same part of
 /// the target conflict more often in larger batches (each conflict is walked again, one at a
-/// time), and smaller ones leave threads idle at the end of a batch. Measured on DLA of
-/// 10^5 with two threads: 2% of the walks made again at 8 per batch, 4.5% at 16, 40% at 128.
+/// time), and smaller ones leave threads idle at the end of a batch. Counted on DLA of 10^5:
+/// 2.3% of the walks made again in batches of 8, 4.5% in batches of 16, 40% in batches of 128.
 const BROWNIAN_BATCH_PER_THREAD: usize = 8;
 /// Events whose projectiles are built ahead, in parallel, while the events before them run
 /// one at a time (spinning or Brownian collisions): a projectile depends on its index alone.

@@ -13,7 +13,7 @@ use super::{
     BestHit, CastHit,
 };
 use crate::grid::{BlockCache, CellCoord, SpatialGrid, BLOCK_SIZE, CELL_SIZE};
-use crate::math::{Point, Real, Vector, CONTACT_DISTANCE};
+use crate::math::{floor_i64, Point, Real, Vector, CONTACT_DISTANCE};
 
 /// First contact of a unit sphere starting at `origin` and moving along the unit vector
 /// `direction` by at most `max_distance`, with any sphere of `grid`.
@@ -119,9 +119,9 @@ impl Walk {
     fn new(origin: Point, direction: Vector, inverse: Vector, start: Real, size: Real) -> Self {
         let p = origin + direction * start;
         let cell = [
-            (p.x / size).floor() as i64,
-            (p.y / size).floor() as i64,
-            (p.z / size).floor() as i64,
+            floor_i64(p.x / size),
+            floor_i64(p.y / size),
+            floor_i64(p.z / size),
         ];
         let mut walk = Self {
             cell,
