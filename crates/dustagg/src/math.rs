@@ -100,7 +100,7 @@ mod tests {
             -1e15 - 0.5,
             9.3e18,
             -9.3e18,
-            -9.223372036854775808e18,
+            i64::MIN as Real,
             Real::INFINITY,
             Real::NEG_INFINITY,
             Real::NAN,
