@@ -5,7 +5,8 @@
 //!
 //! `cargo bench -p dustagg --bench growth` runs the default sizes; arguments select cases,
 //! e.g. `cargo bench -p dustagg --bench growth -- pca:1000000 cca:1048576 poly:100000
-//! dla:100000 dla-steps:10000 dlca:65536`. Each case runs in a fresh process so that its peak
+//! dla:100000 dla-steps:10000 dlca:65536`; `CASE:N@T` runs on `T` threads (default: all cores),
+//! e.g. `dla:1000000@1 dla:1000000@2`. Each case runs in a fresh process so that its peak
 //! resident memory (VmHWM) is its own. The Brownian cases also report jumps per collision.
 
 use dustagg::growth::{grow, Grown, GrowthMode, GrowthParams, WalkKind};
@@ -59,7 +60,11 @@ fn main() {
         return;
     }
     for case in cases {
-        let (name, n) = case.split_once(':').expect("case is MODE:N");
+        let (name, size) = case.split_once(':').expect("case is MODE:N or MODE:N@T");
+        let (n, threads) = match size.split_once('@') {
+            Some((n, t)) => (n, Some(t.parse::<usize>().expect("T is an integer"))),
+            None => (size, None),
+        };
         let n: u64 = n.parse().expect("N is an integer");
         let brownian = |mode, walk| {
             GrowthParams::new(mode, n, 1)
@@ -82,12 +87,20 @@ fn main() {
             "dlca-steps" => brownian(GrowthMode::Cca, WalkKind::Steps),
             other => panic!("unknown case {other}"),
         };
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads.unwrap_or(0))
+            .build()
+            .expect("a thread pool");
         let start = Instant::now();
         let Grown {
             aggregate, stats, ..
-        } = grow(&params).expect("valid parameters");
+        } = pool.install(|| grow(&params).expect("valid parameters"));
         let wall = start.elapsed().as_secs_f64();
         let peak = peak_rss_bytes().unwrap_or(0);
+        let name = match threads {
+            Some(t) => format!("{name}@{t}"),
+            None => name.to_string(),
+        };
         println!(
             "{:<10} {:>10} {:>9.3} {:>12.0} {:>10.3} {:>10.3} {:>12.1} {:>10.1}",
             name,
