@@ -5,21 +5,24 @@
 //! A walk onto a fixed target ([`super::brownian::arrive`]) depends on the target through
 //! three things only: its launch sphere (centre and radius: launch, return, the tests that a
 //! step cannot reach it, the free distance outside it), the readings of the distance bound
-//! (each jump radius, each cast skipped by the last reading) and the casts of its steps.
-//! Every other quantity comes from its own random stream. So if the launch sphere is
-//! unchanged, and no new monomer
+//! (each jump radius, and the steps each reading lets the walk skip) and the casts of its
+//! steps. Every other quantity comes from its own random stream. With the launch sphere
+//! unchanged, the walk is the serial one if
 //!
-//! - lies within the [`Probe::reach`] of a bound reading (Chebyshev distance), or outside
-//!   the bound's bounding box when the reading lay outside it, which leaves the reading bit
-//!   for bit (see [`Probe`]), nor
-//! - lies within `R_p + 2` of the segment swept by the walker in a cast step (the members stay
-//!   within `R_p` of the walker, and a centre farther than 2 from a member's segment is
-//!   never touched by it, so every cast returns what it returned),
+//! - no new monomer lies within `R_p + 2` of the segment of a step near the target, cast or
+//!   skipped (the members stay within `R_p` of the walker, and a centre farther than 2 from a
+//!   member's segment is never touched by it, so every cast returns what it returned, and
+//!   casting a skipped step would miss, which is the same as skipping it), and
+//! - every bound reading gives, on the target with the new monomers, the same jump bit for
+//!   bit, or again no jump (a reading without a jump matters only through the steps it lets
+//!   the walk skip, covered above).
 //!
-//! the walk makes every decision and every draw as it did, and ends where it ended. Both
-//! tests carry a slack of `1e-6` r0 far above the rounding of the distances. The readings
-//! are kept in chunks with bounding boxes so that a new monomer far from the walk is
-//! dismissed by a few box tests.
+//! Rereading every reading would cost as much as the walk, so only the *suspects* are read
+//! again: those within the [`Probe::reach`] (Chebyshev distance) of a new monomer, or outside
+//! the bound's box when a new monomer grew it; the others are bit for bit what they were
+//! (see [`Probe`]). Both distance tests carry a slack of `1e-6` r0, far above the rounding
+//! of the distances. Readings and steps are kept in chunks of `CHUNK` with bounding boxes,
+//! so a new monomer far from the walk is dismissed by a few box tests.
 
 use super::jumps::FreeSpace;
 use crate::distance_bound::{BoundCache, Probe};
