@@ -20,7 +20,7 @@
 //! of `8^3` (one byte each), hashed by their integer coordinates, so memory follows the
 //! volume within `CAP` cells of the monomers at each scale, not the bounding box.
 
-use crate::math::{Point, Real};
+use crate::math::{floor_to_i64, Point, Real};
 use rustc_hash::FxHashMap;
 
 /// Edge of a cell of the finest level, in r0.
@@ -110,7 +110,9 @@ impl Level {
         if self.distance(cell) == 0 {
             return true;
         }
-        let reach = CAP as i64;
+        // Cells `CAP` away keep `CAP` (no stored distance exceeds it), so only the `9^3`
+        // nearer ones are lowered, and blocks holding none of them are not created.
+        let reach = CAP as i64 - 1;
         let low = cell.map(|c| (c - reach) >> BLOCK_SHIFT);
         let high = cell.map(|c| (c + reach) >> BLOCK_SHIFT);
         for bz in low[2]..=high[2] {
@@ -144,6 +146,24 @@ impl Level {
     }
 }
 
+/// A bound read at a point, with what later insertions could change it: inserting a point `c`
+/// with `|c - p|_inf >= reach` leaves every cell distance the query read (a cell's distance
+/// `d` only drops for a point fewer than `d` cells away along every axis, and `d s` apart
+/// along one axis puts the cells `d` apart), and inserting a point inside the bounding box
+/// leaves the box; if `outside` is false the point lies in the box, whose distance (zero)
+/// no insertion changes. Both together leave `value` bit for bit (the speculative Brownian
+/// walks of `growth::speculation`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Probe {
+    /// The lower bound ([`DistanceBound::lower_bound`]).
+    pub value: Real,
+    /// Chebyshev radius about the query point within which an insertion may change `value`.
+    pub reach: Real,
+    /// Whether the point lay outside the bounding box (an insertion that grows the box may
+    /// then change `value`).
+    pub outside: bool,
+}
+
 /// A lower bound on the distance to the nearest of a growing set of points (module docs).
 #[derive(Clone, Debug)]
 pub struct DistanceBound {
@@ -165,13 +185,6 @@ fn cell_size(k: usize) -> Real {
     FINEST_CELL * (1u64 << k) as Real
 }
 
-/// `floor(v)` as an integer, for `|v| < 1e15` (no libm call on baseline x86-64).
-#[inline]
-fn floor_i64(v: Real) -> i64 {
-    let t = v as i64;
-    t - i64::from((t as Real) > v)
-}
-
 /// The cell of `p` at level `k`, or `None` beyond the range of `i64` cells (such a point is
 /// never stored; queries there get the bounding-box bound). Cell edges are powers of two, so
 /// the product with the inverse is the exact quotient.
@@ -179,7 +192,7 @@ fn floor_i64(v: Real) -> i64 {
 fn cell_of(p: Point, k: usize) -> Option<Key> {
     let v = p * (1.0 / cell_size(k));
     (v.is_finite() && v.abs().max_element() < 1e15)
-        .then(|| [floor_i64(v.x), floor_i64(v.y), floor_i64(v.z)])
+        .then(|| [floor_to_i64(v.x), floor_to_i64(v.y), floor_to_i64(v.z)])
 }
 
 /// Block of a cell and the cell's index in it.
@@ -243,15 +256,32 @@ impl DistanceBound {
     /// [`DistanceBound::lower_bound`], remembering the blocks it reads in `cache` (which must
     /// not outlive an insertion: blocks are created by inserting).
     pub fn lower_bound_cached(&self, p: Point, cache: &mut BoundCache) -> Real {
+        self.probe(p, cache).value
+    }
+
+    /// [`DistanceBound::lower_bound_cached`] with what later insertions could change it
+    /// ([`Probe`]).
+    #[inline]
+    pub fn probe(&self, p: Point, cache: &mut BoundCache) -> Probe {
         if self.len == 0 {
-            return Real::INFINITY;
+            return Probe {
+                value: Real::INFINITY,
+                reach: Real::INFINITY,
+                outside: true,
+            };
         }
         // Rounding: bounds are shrunk by a relative 1e-12 so they never pass the true distance.
         const SHRINK: Real = 1.0 - 1e-12;
         let outside = (self.lower - p).max(p - self.upper).max(Point::ZERO);
         let mut best = outside.length() * SHRINK;
+        let mut reach: Real = 0.0;
+        let outside = best > 0.0;
         if !best.is_finite() {
-            return 0.0;
+            return Probe {
+                value: 0.0,
+                reach: Real::INFINITY,
+                outside: true,
+            };
         }
         // From the finest level that can beat the box up to the first level whose distance
         // is not capped (coarser levels rarely bound more, and any level is a valid bound).
@@ -265,6 +295,8 @@ impl DistanceBound {
                 Some(slot) => self.levels[k].distance_cached(cell, slot),
                 None => self.levels[k].distance(cell),
             };
+            // A point inserted `d` cells or more away (Chebyshev) leaves this cell's `d`.
+            reach = reach.max(Real::from(d) * s);
             if d > 0 {
                 let mut gap = s;
                 for (axis, x) in p.to_array().into_iter().enumerate() {
@@ -277,7 +309,16 @@ impl DistanceBound {
                 break;
             }
         }
-        best
+        Probe {
+            value: best,
+            reach,
+            outside,
+        }
+    }
+
+    /// The bounding box of the points (`lower > upper` when empty).
+    pub fn bounding_box(&self) -> (Point, Point) {
+        (self.lower, self.upper)
     }
 
     /// Bytes of memory held (capacity).

@@ -178,6 +178,11 @@ mod tests {
             f64::NAN,
             f64::MIN_POSITIVE,
             -f64::MIN_POSITIVE,
+            1e15 + 0.5,
+            -1e15 - 0.5,
+            9.3e18,
+            -9.3e18,
+            i64::MIN as f64,
         ];
         let mut rng = rand::rngs::StdRng::seed_from_u64(7);
         for _ in 0..100_000 {

@@ -20,19 +20,28 @@
 pub(crate) use super::arrival::SequentialRun;
 use super::arrival::{arrive, arrive_spinning, Arrival, Placed};
 use super::body::Projectile;
+use super::jumps::FreeSpace;
 use super::migration::{migrate, Migration, MIGRATION_REACH};
 use super::progress::{Advanced, GrowthStats, Progress};
-use super::steps::{drag_body, DragBody};
+use super::speculation::{Suspects, Trace};
+use super::steps::{drag_body, BrownianSteps, BrownianWalk, DragBody};
 use super::target::{GrowingTarget, TargetBookkeeping};
 use super::{GrowthError, Stop};
 use crate::aggregate::Aggregate;
+use crate::math::CONTACT_DISTANCE;
 use crate::math::{Point, Real};
 use crate::rng::event_stream;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Mutex;
 
 /// Largest number of arrivals computed speculatively at once.
 const MAX_BATCH: usize = 128;
+/// Brownian arrivals walked speculatively at once, per thread: walks that read the same part of
+/// the target conflict more often in larger batches (each conflict is walked again, one at a
+/// time), and smaller ones leave threads idle at the end of a batch. Counted on DLA of 10^5:
+/// 2.3% of the walks made again in batches of 8, 4.5% in batches of 16, 40% in batches of 128.
+const BROWNIAN_BATCH_PER_THREAD: usize = 8;
 /// Events whose projectiles are built ahead, in parallel, while the events before them run
 /// one at a time (spinning or Brownian collisions): a projectile depends on its index alone.
 const PREFETCH: u64 = 16;
@@ -89,6 +98,8 @@ struct Growing {
     next_event: u64,
     /// Monomers near a migrating monomer's first contact.
     scratch: Vec<(u32, Point)>,
+    /// Traces of speculative Brownian walks, kept for their buffers.
+    traces: Mutex<Vec<Trace>>,
 }
 
 impl Growing {
@@ -156,6 +167,121 @@ impl Growing {
             }
         };
         self.commit(progress, &members, counts, j);
+    }
+
+    /// Runs a batch of up to `batch` Brownian events (steps of one fixed length onto the fixed
+    /// target) speculatively in parallel against the target as it is, and commits them in
+    /// order. An arrival is kept if no monomer committed since its snapshot changes any
+    /// reading of the target its walk made ([`super::speculation`]), else it is walked again
+    /// on the target as it is then; the batch stops early when the launch sphere changes, as
+    /// every later walk depends on it.
+    fn step_brownian_batch(
+        &mut self,
+        run: &SequentialRun,
+        progress: &dyn Progress,
+        walk: &BrownianWalk,
+        batch: u64,
+    ) {
+        let j = self.next_event;
+        let target = &self.target;
+        let traces = &self.traces;
+        let (center, radius) = target.bounding_sphere();
+        let bound = target.distance_bound();
+        // Without a bound no reading is made; an infinite box then never counts as grown.
+        let bound_box = bound.map_or(
+            (
+                Point::splat(Real::NEG_INFINITY),
+                Point::splat(Real::INFINITY),
+            ),
+            |b| b.bounding_box(),
+        );
+        let walked: Vec<(Projectile, super::brownian::BrownianArrival, Trace)> = (j..j + batch)
+            .into_par_iter()
+            .map(|i| {
+                let projectile = run.source.projectile(i);
+                let mut rng = event_stream(run.seed, run.kind, i);
+                let spare = traces.lock().ok().and_then(|mut pool| pool.pop());
+                let mut trace = match spare {
+                    Some(trace) => trace.reset(projectile.radius),
+                    None => Trace::new(projectile.radius),
+                };
+                let arrival = super::brownian::arrive_traced(
+                    target.grid(),
+                    bound,
+                    center,
+                    radius,
+                    &projectile,
+                    walk,
+                    &mut rng,
+                    &mut trace,
+                );
+                trace.finish();
+                (projectile, arrival, trace)
+            })
+            .collect();
+        // Each walk checked, in parallel, against the speculative arrivals before it (these
+        // are the committed ones until the first walk is made again): `None` if a cast may
+        // change, else the bound readings to read again once those arrivals are committed.
+        let speculative: Vec<Point> = walked
+            .iter()
+            .flat_map(|(_, a, _)| a.members.iter().copied())
+            .collect();
+        let mut firsts = Vec::with_capacity(walked.len());
+        let mut count = 0;
+        for (_, a, _) in &walked {
+            firsts.push(count);
+            count += a.members.len();
+        }
+        let suspects: Vec<Option<Suspects>> = walked
+            .par_iter()
+            .zip(&firsts)
+            .map(|((_, _, trace), &first)| trace.suspects(&speculative[..first], bound_box))
+            .collect();
+        let mut added: Vec<Point> = Vec::new();
+        let mut speculation_holds = true;
+        for ((i, (projectile, arrival, trace)), suspects) in (j..).zip(walked).zip(suspects) {
+            if self.target.bounding_sphere() != (center, radius) {
+                break;
+            }
+            let bound_now = self.target.distance_bound();
+            let free = FreeSpace {
+                bound: bound_now,
+                center,
+                radius,
+                contact: projectile.radius + CONTACT_DISTANCE,
+                step: walk.mean_free_path,
+            };
+            let keep = if speculation_holds {
+                suspects.is_some_and(|s| trace.readings_hold(&s, &free))
+            } else {
+                trace.holds_with(&added, bound_box, &free)
+            };
+            let arrival = if keep {
+                arrival
+            } else {
+                speculation_holds = false;
+                let mut rng = event_stream(run.seed, run.kind, i);
+                super::brownian::arrive(
+                    self.target.grid(),
+                    bound_now,
+                    center,
+                    radius,
+                    &projectile,
+                    walk,
+                    &mut rng,
+                )
+            };
+            self.commit(
+                progress,
+                &arrival.members,
+                (arrival.steps, arrival.jumps),
+                i,
+            );
+            added.extend_from_slice(&arrival.members);
+            if let Ok(mut pool) = self.traces.lock() {
+                pool.push(trace);
+            }
+        }
     }
 
     /// A speculative arrival whose migration is checked against the monomers `added` since its
@@ -288,6 +414,7 @@ impl SequentialGrowth {
             stats: GrowthStats::default(),
             next_event: 1,
             scratch: Vec::new(),
+            traces: Mutex::new(Vec::new()),
         };
         Self {
             run,
@@ -334,6 +461,7 @@ impl SequentialGrowth {
             stats: state.stats,
             next_event: state.next_event,
             scratch: Vec::new(),
+            traces: Mutex::new(Vec::new()),
         };
         Ok(Self {
             run,
@@ -403,7 +531,18 @@ impl SequentialGrowth {
             if progress.stop_requested() {
                 return Advanced::Stopped;
             }
-            if run.rotation || run.brownian.is_some() {
+            if let (Some(BrownianSteps::Fixed(walk)), false, true) = (
+                &run.brownian,
+                run.rotation,
+                rayon::current_num_threads() > 1,
+            ) {
+                // Walks onto the fixed target in speculative batches, as the ballistic ones.
+                let j = growing.next_event;
+                let batch = ((j / 64) as usize)
+                    .clamp(1, BROWNIAN_BATCH_PER_THREAD * rayon::current_num_threads())
+                    .min((limit - j) as usize) as u64;
+                growing.step_brownian_batch(run, progress, walk, batch);
+            } else if run.rotation || run.brownian.is_some() {
                 if ready.is_empty() {
                     ready = build(growing.next_event);
                 }
