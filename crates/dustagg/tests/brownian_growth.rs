@@ -10,7 +10,7 @@ use dustagg::math::Point;
 use dustagg::rng::{event_stream, StreamKind};
 
 mod common;
-use common::checkpoints::{finish_from, grow_with_snapshots};
+use common::checkpoints::{finish_from, grow_on_threads, grow_with_snapshots};
 
 /// The runs checked here, small enough for debug builds: PCA, CCA and hierarchical growth with
 /// PCA and CCA projectiles, at a short and a long step, without and with spinning bodies.
@@ -53,11 +53,7 @@ fn dense_gas() -> GasDrag {
 }
 
 fn on_threads(threads: usize, params: &GrowthParams) -> dustagg::aggregate::Aggregate {
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .expect("a thread pool")
-        .install(|| grow(params).expect("valid parameters").aggregate)
+    grow_on_threads(threads, params).aggregate
 }
 
 #[test]

@@ -17,7 +17,7 @@
 //!   independent ensembles.
 
 mod common;
-use common::checkpoints::{finish_from, grow_with_snapshots};
+use common::checkpoints::{finish_from, grow_on_threads as on_threads, grow_with_snapshots};
 use common::{mean_and_error, random_ball, random_walk};
 
 use dustagg::analysis::{fractal_dimension_blocks, fractal_dimension_stages, growth_stages};
@@ -115,14 +115,6 @@ fn jump_runs() -> Vec<GrowthParams> {
         }
     }
     runs
-}
-
-fn on_threads(threads: usize, params: &GrowthParams) -> dustagg::growth::Grown {
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .expect("a thread pool")
-        .install(|| grow(params).expect("valid parameters"))
 }
 
 #[test]

@@ -5,18 +5,10 @@
 //! About 2-5% of the speculative walks of these runs are disturbed by monomers committed
 //! before them and walked again, so a validation that missed a disturbance would show here.
 
-use dustagg::growth::{grow, GrowthMode, GrowthParams, ProjectileKind, Stop, WalkKind};
+use dustagg::growth::{GrowthMode, GrowthParams, ProjectileKind, Stop, WalkKind};
 
 mod common;
-use common::checkpoints::{finish_from, grow_with_snapshots};
-
-fn on_threads(threads: usize, params: &GrowthParams) -> dustagg::growth::Grown {
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .expect("a thread pool")
-        .install(|| grow(params).expect("valid parameters"))
-}
+use common::checkpoints::{finish_from, grow_on_threads as on_threads, grow_with_snapshots};
 
 fn dla(n: u64, seed: u64, walk: WalkKind) -> GrowthParams {
     GrowthParams::new(GrowthMode::Pca, n, seed)

@@ -47,8 +47,8 @@
 //! walk of steps `L` it holds up to `O(L / R_out)`, which the `4 L` in `R_out` keeps small.
 
 use super::body::Projectile;
+use super::footprint::Footprint;
 use super::jumps::{FreeSpace, LastQuery};
-use super::speculation::Footprint;
 use super::steps::BrownianWalk;
 use crate::distance_bound::DistanceBound;
 use crate::grid::SpatialGrid;

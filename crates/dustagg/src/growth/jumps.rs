@@ -40,7 +40,7 @@
 //! sum as one rotation neglects the non-commutation of the many small turns, a second-order
 //! effect for small turns and none once the orientation is uniform.
 
-use super::speculation::Footprint;
+use super::footprint::Footprint;
 use crate::distance_bound::{BoundCache, DistanceBound, Probe};
 use crate::math::{random_rotation, random_unit_vector, Point, Real, Rotation};
 use crate::motion::{thermal_angular_velocity, ThermalBody};

@@ -32,6 +32,7 @@ mod body;
 pub mod brownian;
 mod cca;
 mod error;
+mod footprint;
 mod hierarchical;
 mod jumps;
 mod migration;

@@ -2,7 +2,7 @@
 //! the target as it was can be shown unchanged by the monomers committed since (the parallel
 //! Brownian batches of `growth::sequential`, in the manner of the ballistic ones).
 //!
-//! A walk onto a fixed target ([`super::brownian::arrive`]) depends on the target through
+//! A walk onto a fixed target (`growth::brownian::arrive`) depends on the target through
 //! three things only: its launch sphere (centre and radius: launch, return, the tests that a
 //! step cannot reach it, the free distance outside it), the readings of the distance bound
 //! (each jump radius, and the steps each reading lets the walk skip) and the casts of its
@@ -24,6 +24,7 @@
 //! of the distances. Readings and steps are kept in chunks of `CHUNK` with bounding boxes,
 //! so a new monomer far from the walk is dismissed by a few box tests.
 
+use super::footprint::Footprint;
 use super::jumps::FreeSpace;
 use crate::distance_bound::{BoundCache, Probe};
 use crate::math::{Point, Real, Vector, CONTACT_DISTANCE};
@@ -32,22 +33,6 @@ use crate::math::{Point, Real, Vector, CONTACT_DISTANCE};
 const SLACK: Real = 1e-6;
 /// Readings per chunk of a [`Trace`].
 const CHUNK: usize = 32;
-
-/// Receives the readings of the target made by a walk. `()` ignores them (serial walks).
-pub(crate) trait Footprint {
-    /// The distance bound was read at `at`, giving the free distance `free` and a jump or
-    /// not (`jumped`).
-    fn query(&mut self, at: Point, probe: Probe, free: Real, jumped: bool);
-    /// The walker cast a step from `from` along the unit vector `direction` over `length`.
-    fn cast(&mut self, from: Point, direction: Vector, length: Real);
-}
-
-impl Footprint for () {
-    #[inline(always)]
-    fn query(&mut self, _: Point, _: Probe, _: Real, _: bool) {}
-    #[inline(always)]
-    fn cast(&mut self, _: Point, _: Vector, _: Real) {}
-}
 
 /// An axis-aligned box.
 #[derive(Clone, Copy, Debug)]

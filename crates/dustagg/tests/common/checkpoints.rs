@@ -1,6 +1,7 @@
-//! Runs that keep a snapshot every so many events, for the resume tests.
+//! Runs that keep a snapshot every so many events, for the resume tests, and runs on a given
+//! number of threads, for the thread-independence tests.
 
-use dustagg::growth::{Advanced, Checkpoint, Grown, Growth, GrowthParams, NoProgress};
+use dustagg::growth::{grow, Advanced, Checkpoint, Grown, Growth, GrowthParams, NoProgress};
 
 /// Grows `params` in steps of `every` events, snapshotting after each step but the last;
 /// returns the finished run and the snapshots.
@@ -18,4 +19,13 @@ pub fn finish_from(checkpoint: Checkpoint) -> Grown {
     let mut growth = Growth::resume(checkpoint).expect("a checkpoint of a valid run");
     growth.advance(u64::MAX, &NoProgress);
     growth.finish().expect("finished")
+}
+
+/// Grows `params` in a pool of `threads` threads.
+pub fn grow_on_threads(threads: usize, params: &GrowthParams) -> Grown {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .expect("a thread pool")
+        .install(|| grow(params).expect("valid parameters"))
 }
