@@ -36,11 +36,23 @@ const ABSENT: u32 = u32::MAX;
 /// Integer coordinates of a cell or block.
 pub(crate) type CellCoord = [i64; 3];
 
+/// A monomer as a block stores it: its index, and its centre relative to the block's lower
+/// corner in single precision. The offset locates the monomer within [`COARSE_ERROR`], enough
+/// to reject almost every candidate of a query without reading its exact centre, which lives
+/// in the grid's insertion-ordered array; 16 bytes instead of 32, so a query reads half the
+/// memory and the finished run hands its positions over without a copy.
 #[derive(Clone, Copy, Debug)]
 struct Entry {
-    position: Point,
+    offset: [f32; 3],
     index: u32,
 }
+
+/// Bound on the distance between a monomer's exact centre and its coarse one (block corner plus
+/// single-precision offset) near the origin. An offset is below one block edge (17 r0), where
+/// single precision resolves 2^-24 x 17 = 1e-6 r0 per axis; the bound is 100 times that. Far
+/// from the origin the double-precision rounding of the corner adds to it; see
+/// [`SpatialGrid::coarse_error`].
+const COARSE_ERROR: Real = 1e-4;
 
 /// The monomers of one block, sorted by cell. Cell runs are found from a bitmask of occupied
 /// cells and the start of each occupied cell, so a sparse block costs memory for the cells it
@@ -144,6 +156,8 @@ pub struct SpatialGrid {
     upper: Point,
     /// Largest squared distance of a stored centre from the coordinate origin.
     max_norm_squared: Real,
+    /// Exact centres in insertion order.
+    positions: Vec<Point>,
 }
 
 impl Default for SpatialGrid {
@@ -167,6 +181,12 @@ pub(crate) fn cell_of(p: Point) -> CellCoord {
         floor_to_i64(p.y / CELL_SIZE),
         floor_to_i64(p.z / CELL_SIZE),
     ]
+}
+
+/// The lower corner of a block.
+#[inline]
+fn block_corner(block: CellCoord) -> Point {
+    Point::new(block[0] as Real, block[1] as Real, block[2] as Real) * BLOCK_SIZE
 }
 
 fn block_of_cell(cell: CellCoord) -> CellCoord {
@@ -210,6 +230,7 @@ impl SpatialGrid {
             lower: Point::splat(Real::INFINITY),
             upper: Point::splat(Real::NEG_INFINITY),
             max_norm_squared: Real::NEG_INFINITY,
+            positions: Vec::new(),
         }
     }
 
@@ -250,27 +271,39 @@ impl SpatialGrid {
         self.len == 0
     }
 
-    /// All positions in insertion order (O(N): a scatter over the blocks).
+    /// All positions in insertion order.
+    pub fn positions(&self) -> &[Point] {
+        &self.positions
+    }
+
+    /// All positions in insertion order, as a copy.
     pub fn positions_in_order(&self) -> Vec<Point> {
-        let mut positions = vec![Point::ZERO; self.len];
-        for entry in self.all_entries() {
-            positions[entry.index as usize] = entry.position;
-        }
-        positions
+        self.positions.clone()
     }
 
-    /// Calls `visit(position)` for every stored point, in no particular order.
-    pub fn for_each_position(&self, mut visit: impl FnMut(Point)) {
-        for entry in self.all_entries() {
-            visit(entry.position);
-        }
+    /// The positions in insertion order, giving the rest of the grid back.
+    pub fn into_positions(self) -> Vec<Point> {
+        self.positions
     }
 
-    fn all_entries(&self) -> impl Iterator<Item = &Entry> {
-        self.blocks
-            .iter()
-            .flat_map(|b| &b.entries)
-            .chain(self.dense.iter().flat_map(|b| &b.entries))
+    /// Calls `visit(position)` for every stored point, in insertion order.
+    pub fn for_each_position(&self, visit: impl FnMut(Point)) {
+        self.positions.iter().copied().for_each(visit);
+    }
+
+    /// Bound on the distance between any stored point's coarse and exact centres: single
+    /// precision on the offset, and the double-precision rounding of subtracting and adding
+    /// back the block corner (half an ulp of the coordinate each, bounded with room by
+    /// `2^-48 |p|`).
+    #[inline]
+    pub(crate) fn coarse_error(&self) -> Real {
+        COARSE_ERROR + self.max_norm_squared.max(0.0).sqrt() * Real::powi(2.0, -48)
+    }
+
+    /// The exact centre of stored point `index`.
+    #[inline]
+    pub(crate) fn position(&self, index: u32) -> Point {
+        self.positions[index as usize]
     }
 
     /// Axis-aligned bounds `(lower, upper)` of the stored centres; `None` when empty.
@@ -299,6 +332,7 @@ impl SpatialGrid {
                 .sum::<usize>();
         let offsets: usize = self.blocks.iter().map(|b| b.offsets.capacity()).sum();
         entries * std::mem::size_of::<Entry>()
+            + self.positions.capacity() * std::mem::size_of::<Point>()
             + offsets * std::mem::size_of::<u16>()
             + self.blocks.capacity() * std::mem::size_of::<Block>()
             + self.dense.capacity() * std::mem::size_of::<DenseBlock>()
@@ -325,7 +359,11 @@ impl SpatialGrid {
         let cell = cell_of(p);
         let mut b = self.storage_of(cell);
         let c = local_index(cell);
-        let entry = Entry { position: p, index };
+        let offset = p - block_corner(block_of_cell(cell));
+        let entry = Entry {
+            offset: [offset.x as f32, offset.y as f32, offset.z as f32],
+            index,
+        };
         if b & DENSE_FLAG != 0 {
             let block = &mut self.dense[(b & !DENSE_FLAG) as usize];
             if block.entries.len() >= u16::MAX as usize {
@@ -341,6 +379,7 @@ impl SpatialGrid {
             }
         }
         self.len += 1;
+        self.positions.push(p);
         self.lower = self.lower.min(p);
         self.upper = self.upper.max(p);
         self.max_norm_squared = self.max_norm_squared.max(p.length_squared());
@@ -465,9 +504,10 @@ impl SpatialGrid {
         near[bit / 64] & (1 << (bit % 64)) != 0
     }
 
-    /// Calls `visit(index, position)` for every point stored in `cell`.
+    /// Calls `visit(index, coarse)` for every point stored in `cell`, with its coarse centre
+    /// (within [`SpatialGrid::coarse_error`] of the exact one, [`SpatialGrid::position`]).
     #[inline]
-    pub(crate) fn for_each_in_cell(
+    pub(crate) fn for_each_coarse_in_cell(
         &self,
         cell: CellCoord,
         cache: &mut BlockCache,
@@ -475,13 +515,13 @@ impl SpatialGrid {
     ) {
         let block = self.block_index(cell, cache);
         let c = local_index(cell);
-        self.visit_run(block, c, c + 1, visit);
+        self.visit_run(block, block_of_cell(cell), c, c + 1, visit);
     }
 
-    /// Calls `visit(index, position)` for every point stored in the three cells `cell - x`,
+    /// Calls `visit(index, coarse)` for every point stored in the three cells `cell - x`,
     /// `cell`, `cell + x`: one contiguous run when they share a block.
     #[inline]
-    pub(crate) fn for_each_in_row(
+    pub(crate) fn for_each_coarse_in_row(
         &self,
         cell: CellCoord,
         cache: &mut BlockCache,
@@ -490,20 +530,25 @@ impl SpatialGrid {
         let x = cell[0] & (BLOCK_CELLS - 1);
         if x == 0 || x == BLOCK_CELLS - 1 {
             for dx in -1..=1 {
-                self.for_each_in_cell([cell[0] + dx, cell[1], cell[2]], cache, &mut visit);
+                self.for_each_coarse_in_cell([cell[0] + dx, cell[1], cell[2]], cache, &mut visit);
             }
             return;
         }
         let block = self.block_index(cell, cache);
         let c = local_index(cell);
-        self.visit_run(block, c - 1, c + 2, visit);
+        self.visit_run(block, block_of_cell(cell), c - 1, c + 2, visit);
     }
 
-    /// Visits the monomers of cells `first_cell .. end_cell` of block storage `b`.
+    /// Visits the monomers of cells `first_cell .. end_cell` of block storage `b`, which holds
+    /// block `block`, with their coarse centres. A run of a block that shares storage with a
+    /// far one (coordinates wrap) may hold that block's monomers, given wrong coarse centres:
+    /// they lie far from any query of this block, and every caller tests the exact centre of
+    /// what it keeps.
     #[inline]
     fn visit_run(
         &self,
         b: u32,
+        block: CellCoord,
         first_cell: usize,
         end_cell: usize,
         mut visit: impl FnMut(u32, Point),
@@ -519,8 +564,11 @@ impl SpatialGrid {
                 &block.entries[block.start(first_cell)..block.start(end_cell)]
             }
         };
+        let corner = block_corner(block);
         for entry in run {
-            visit(entry.index, entry.position);
+            let [x, y, z] = entry.offset;
+            let coarse = corner + Point::new(Real::from(x), Real::from(y), Real::from(z));
+            visit(entry.index, coarse);
         }
     }
 
@@ -530,11 +578,17 @@ impl SpatialGrid {
         let low = cell_of(center - Point::splat(radius));
         let high = cell_of(center + Point::splat(radius));
         let radius2 = radius * radius;
+        let coarse_reach = radius.max(0.0) + self.coarse_error();
+        let coarse_reach2 = coarse_reach * coarse_reach;
         let mut cache = BlockCache::new();
         for z in low[2]..=high[2] {
             for y in low[1]..=high[1] {
                 for x in low[0]..=high[0] {
-                    self.for_each_in_cell([x, y, z], &mut cache, |i, p| {
+                    self.for_each_coarse_in_cell([x, y, z], &mut cache, |i, coarse| {
+                        if (coarse - center).length_squared() > coarse_reach2 {
+                            return;
+                        }
+                        let p = self.position(i);
                         if (p - center).length_squared() <= radius2 {
                             visit(i, p);
                         }
@@ -601,5 +655,54 @@ mod tests {
         assert_eq!(cell_of(Point::new(-0.1, -2.125, -2.2)), [-1, -1, -2]);
         assert_eq!(block_of_cell([-1, -8, -9]), [-1, -1, -2]);
         assert_eq!(local_index([-1, 0, 0]), 7);
+    }
+
+    /// The coarse test never drops a point the exact one keeps: clouds near the origin and
+    /// as far as 1e12 r0 (where coordinates wrap and blocks alias), with query radii that put
+    /// points exactly on the sphere, against a scan of every point.
+    #[test]
+    fn within_queries_agree_with_a_scan_near_and_far_from_the_origin() {
+        use crate::math::random_unit_vector;
+        use crate::rng::{event_stream, StreamKind};
+        use rand::RngExt;
+        for (case, shift) in [0.0, 1e3, 1e6, 3.4e7, 1e9, 1e12].into_iter().enumerate() {
+            let mut rng = event_stream(case as u64, StreamKind::Analysis, 7);
+            let origin = random_unit_vector(&mut rng) * shift;
+            let points: Vec<Point> = (0..400)
+                .map(|_| origin + random_unit_vector(&mut rng) * 40.0 * rng.random::<f64>())
+                .collect();
+            let grid = SpatialGrid::from_points(&points);
+            assert_eq!(grid.positions(), &points[..]);
+            for k in 0..200 {
+                let center = points[k % points.len()]
+                    + random_unit_vector(&mut rng) * rng.random_range(0.0..3.0);
+                // Every fourth query puts a point exactly on the boundary.
+                let radius = if k % 4 == 0 {
+                    (points[(k * 7) % points.len()] - center).length()
+                } else {
+                    rng.random_range(0.0..6.0)
+                };
+                let mut found = Vec::new();
+                grid.for_each_within(center, radius, |i, p| {
+                    assert_eq!(p, points[i as usize]);
+                    found.push(i);
+                });
+                found.sort_unstable();
+                let expected: Vec<u32> = (0..points.len() as u32)
+                    .filter(|&i| (points[i as usize] - center).length_squared() <= radius * radius)
+                    .collect();
+                assert_eq!(found, expected, "shift {shift}, query {k}");
+            }
+        }
+    }
+
+    #[test]
+    fn positions_come_back_in_insertion_order_without_a_copy() {
+        let points = [Point::new(3.0, 1.0, -2.0), Point::new(-40.0, 0.5, 9.0)];
+        let grid = SpatialGrid::from_points(&points);
+        let before = grid.positions().as_ptr();
+        let positions = grid.into_positions();
+        assert_eq!(positions, points.to_vec());
+        assert_eq!(positions.as_ptr(), before);
     }
 }

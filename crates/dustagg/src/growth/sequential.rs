@@ -592,7 +592,7 @@ impl SequentialGrowth {
             ..
         } = self.growing;
         let com = target.sum() / target.len() as f64;
-        let mut positions = target.into_grid().positions_in_order();
+        let mut positions = target.into_grid().into_positions();
         positions.iter_mut().for_each(|p| *p -= com);
         let events = events.into_vec(positions.len());
         let aggregate =

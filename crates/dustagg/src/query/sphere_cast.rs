@@ -206,6 +206,7 @@ fn cast_at<const SEGMENT: bool>(
         inverse,
         projectile,
         contact,
+        coarse_contact: contact + 2.0 * grid.coarse_error(),
     };
     let mut cache = BlockCache::new();
     let mut blocks = Walk::new(origin, direction, inverse, t_in, BLOCK_SIZE);
@@ -232,9 +233,30 @@ struct Ray<const SEGMENT: bool> {
     projectile: u32,
     /// Centre distance of contact.
     contact: Real,
+    /// Contact distance grown by the grid's coarse error: the reach of the coarse test.
+    coarse_contact: Real,
 }
 
 impl<const SEGMENT: bool> Ray<SEGMENT> {
+    /// Offers stored point `index` if its coarse centre `coarse` could touch the ray before
+    /// the best contact so far. The coarse test rejects only points whose exact test would:
+    /// a contact at `t` has the centre within `contact` of the ray line and `t >=
+    /// t_closest - contact`, and the coarse centre is within `coarse_contact - contact` of
+    /// the exact one.
+    #[inline]
+    fn offer_coarse(&self, grid: &SpatialGrid, best: &mut BestHit, index: u32, coarse: Point) {
+        let v = coarse - self.origin;
+        let along = v.dot(self.direction);
+        if along - self.coarse_contact > best.bound() {
+            return;
+        }
+        let across2 = v.length_squared() - along * along;
+        if across2 > self.coarse_contact * self.coarse_contact {
+            return;
+        }
+        self.offer(best, index, grid.position(index));
+    }
+
     #[inline]
     fn offer(&self, best: &mut BestHit, index: u32, center: Point) {
         let inside =
@@ -261,7 +283,9 @@ impl<const SEGMENT: bool> Ray<SEGMENT> {
         cache: &mut BlockCache,
         best: &mut BestHit,
     ) {
-        grid.for_each_in_cell(cell, cache, |index, center| self.offer(best, index, center));
+        grid.for_each_coarse_in_cell(cell, cache, |index, coarse| {
+            self.offer_coarse(grid, best, index, coarse)
+        });
     }
 
     /// Tests the three cells `cell - x`, `cell`, `cell + x`.
@@ -273,7 +297,9 @@ impl<const SEGMENT: bool> Ray<SEGMENT> {
         cache: &mut BlockCache,
         best: &mut BestHit,
     ) {
-        grid.for_each_in_row(cell, cache, |index, center| self.offer(best, index, center));
+        grid.for_each_coarse_in_row(cell, cache, |index, coarse| {
+            self.offer_coarse(grid, best, index, coarse)
+        });
     }
 }
 
