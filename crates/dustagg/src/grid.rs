@@ -136,6 +136,26 @@ fn insert_with_little_slack(entries: &mut Vec<Entry>, at: usize, entry: Entry) {
     entries.insert(at, entry);
 }
 
+/// Prefetches every cache line of `items` (a hint; x86-64 only).
+#[inline]
+fn prefetch_lines<T>(items: &[T]) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        let bytes = std::mem::size_of_val(items);
+        let start = items.as_ptr().cast::<i8>();
+        for offset in (0..bytes).step_by(64) {
+            // SAFETY: `offset` lies inside `items`; a prefetch reads nothing and cannot fault.
+            unsafe {
+                std::arch::x86_64::_mm_prefetch::<{ std::arch::x86_64::_MM_HINT_T0 }>(
+                    start.add(offset),
+                )
+            };
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = items;
+}
+
 /// Monomers from which a sparse block becomes a [`DenseBlock`], by default.
 const DENSE_FROM: usize = 64;
 /// Flag of a map value that indexes `dense` rather than `blocks`.
@@ -385,6 +405,26 @@ impl SpatialGrid {
         self.max_norm_squared = self.max_norm_squared.max(p.length_squared());
         self.mark_near(cell, b);
         Ok(index)
+    }
+
+    /// Asks the memory system for what inserting `p` will touch: its block's cell table from
+    /// `p`'s cell on and the entries that the insertion shifts. The in-order commit of a batch
+    /// calls this a few arrivals ahead, so that its serial insertions do not each wait on
+    /// memory in turn. A hint only: it changes nothing.
+    pub(crate) fn prefetch_insert(&self, p: Point) {
+        let cell = cell_of(p);
+        let Some(&b) = self.index_of_block.get(&block_key(block_of_cell(cell))) else {
+            return;
+        };
+        let c = local_index(cell);
+        if b & DENSE_FLAG != 0 {
+            let block = &self.dense[(b & !DENSE_FLAG) as usize];
+            prefetch_lines(&block.starts[c..]);
+            prefetch_lines(&block.entries[block.starts[c] as usize..]);
+        } else {
+            let block = &self.blocks[b as usize];
+            prefetch_lines(&block.entries[block.start(c)..]);
+        }
     }
 
     /// Sets the near bit of the 27 cells around `cell`, whose block has storage `own`: one

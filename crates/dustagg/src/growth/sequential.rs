@@ -37,6 +37,8 @@ use std::sync::Mutex;
 
 /// Largest number of arrivals computed speculatively at once.
 const MAX_BATCH: usize = 128;
+/// How many arrivals ahead the in-order commit prefetches the grid memory it will insert into.
+const PREFETCH_AHEAD: usize = 4;
 /// Brownian arrivals walked speculatively at once, per thread: walks that read the same part of
 /// the target conflict more often in larger batches (each conflict is walked again, one at a
 /// time), and smaller ones leave threads idle at the end of a batch. Counted on DLA of 10^5:
@@ -364,7 +366,11 @@ impl Growing {
                 });
             }
             let mut speculation_holds = true;
-            for ((i, arrival), undisturbed) in (j..).zip(arrivals).zip(undisturbed) {
+            for (n, ((i, arrival), undisturbed)) in (j..).zip(arrivals).zip(undisturbed).enumerate()
+            {
+                if let Some(&(ahead, _)) = speculative.get(n + PREFETCH_AHEAD) {
+                    self.target.grid().prefetch_insert(ahead);
+                }
                 // A changed launch sphere changes the draws of every later event of the batch.
                 if self.target.bounding_sphere() != (center, radius) {
                     break;
