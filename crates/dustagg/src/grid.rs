@@ -320,6 +320,22 @@ impl SpatialGrid {
         COARSE_ERROR + self.max_norm_squared.max(0.0).sqrt() * Real::powi(2.0, -48)
     }
 
+    /// The indices of all stored points, block by block (each block's in cell order): nearby
+    /// points come close together, so per-point queries made in this order find their
+    /// neighbours' memory already in cache.
+    pub fn indices_in_spatial_order(&self) -> Vec<u32> {
+        let mut order = Vec::with_capacity(self.len);
+        for entries in self
+            .dense
+            .iter()
+            .map(|b| &b.entries)
+            .chain(self.blocks.iter().map(|b| &b.entries))
+        {
+            order.extend(entries.iter().map(|e| e.index));
+        }
+        order
+    }
+
     /// The exact centre of stored point `index`.
     #[inline]
     pub(crate) fn position(&self, index: u32) -> Point {
@@ -623,8 +639,16 @@ impl SpatialGrid {
         let mut cache = BlockCache::new();
         for z in low[2]..=high[2] {
             for y in low[1]..=high[1] {
-                for x in low[0]..=high[0] {
-                    self.for_each_coarse_in_cell([x, y, z], &mut cache, |i, coarse| {
+                // The cells of a row that share a block are one run (x varies fastest in a
+                // block's cell order), visited in the same order as cell by cell.
+                let mut x = low[0];
+                while x <= high[0] {
+                    let last = high[0].min(x | (BLOCK_CELLS - 1));
+                    let block = self.block_index([x, y, z], &mut cache);
+                    let first_cell = local_index([x, y, z]);
+                    let end_cell = first_cell + (last - x) as usize + 1;
+                    let corner = block_of_cell([x, y, z]);
+                    self.visit_run(block, corner, first_cell, end_cell, |i, coarse| {
                         if (coarse - center).length_squared() > coarse_reach2 {
                             return;
                         }
@@ -633,6 +657,7 @@ impl SpatialGrid {
                             visit(i, p);
                         }
                     });
+                    x = last + 1;
                 }
             }
         }

@@ -111,17 +111,24 @@ pub fn sphere_contact_counts(
 /// included). Fails only for input so heavily overlapping that it cannot be indexed.
 pub fn contact_counts(positions: &[Point], tolerance: Real) -> Result<Vec<u32>, GridFull> {
     let grid = SpatialGrid::try_from_points(positions)?;
-    Ok(positions
+    // Counted in the grid's spatial order, so that each query reads memory that the one
+    // before it brought into cache; a count does not depend on the order.
+    let order = grid.indices_in_spatial_order();
+    let counted: Vec<u32> = order
         .par_iter()
-        .enumerate()
-        .map(|(i, p)| {
+        .map(|&i| {
             let mut count = 0;
-            grid.for_each_within(*p, CONTACT_DISTANCE + tolerance, |j, _| {
-                count += u32::from(j as usize != i);
+            grid.for_each_within(grid.position(i), CONTACT_DISTANCE + tolerance, |j, _| {
+                count += u32::from(j != i);
             });
             count
         })
-        .collect())
+        .collect();
+    let mut counts = vec![0; positions.len()];
+    for (&i, count) in order.iter().zip(counted) {
+        counts[i as usize] = count;
+    }
+    Ok(counts)
 }
 
 #[cfg(test)]
