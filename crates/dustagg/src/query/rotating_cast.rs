@@ -346,7 +346,11 @@ pub fn rotating_cast_until(
         known: Default::default(),
     };
     let mut steps = members.len() as u64;
-    while let Some(Reverse(next)) = queue.pop() {
+    // The earliest member is measured and, unless it touches, its entry is moved to its new
+    // time in place (one sift instead of a pop and a push); the order is total, so the
+    // sequence of members measured is that of any priority queue.
+    while let Some(mut earliest) = queue.peek_mut() {
+        let Reverse(next) = *earliest;
         if next.time > t_out || steps >= MAX_STEPS {
             return None;
         }
@@ -365,10 +369,7 @@ pub fn rotating_cast_until(
                     steps,
                 });
             }
-            Measured::SafeUntil(time) => queue.push(Reverse(Pending {
-                time,
-                member: next.member,
-            })),
+            Measured::SafeUntil(time) => earliest.0.time = time,
         }
     }
     None
