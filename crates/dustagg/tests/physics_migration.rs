@@ -60,15 +60,8 @@ fn fractal_fit(rows: &[Row]) -> (f64, f64) {
         .iter()
         .map(|r| (r.r_g.0.ln(), (r.n as f64).ln()))
         .collect();
-    let m = points.len() as f64;
-    let (sx, sy) = points
-        .iter()
-        .fold((0.0, 0.0), |(a, b), (x, y)| (a + x, b + y));
-    let (mx, my) = (sx / m, sy / m);
-    let sxx: f64 = points.iter().map(|(x, _)| (x - mx).powi(2)).sum();
-    let sxy: f64 = points.iter().map(|(x, y)| (x - mx) * (y - my)).sum();
-    let df = sxy / sxx;
-    (df, (my - df * mx).exp())
+    let (df, intercept) = common::least_squares_line(&points);
+    (df, intercept.exp())
 }
 
 /// `agglom`'s ensembles: (N, mean point-mass `R_g`, its standard error) over 16 files each,

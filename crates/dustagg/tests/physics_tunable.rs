@@ -4,6 +4,8 @@
 //!
 //! Release builds only (`cargo test --release`).
 
+mod common;
+
 use dustagg::contact::check_contacts;
 use dustagg::growth::{grow, GrowthError, GrowthParams};
 
@@ -37,13 +39,8 @@ fn tunable_aggregates_follow_their_law_at_every_size() {
                 points.push(((sum / 4.0f64).ln(), (n as f64).ln()));
             }
             // ln N = ln k_f + D_f ln <R_g> over the sizes.
-            let m = points.len() as f64;
-            let (mx, my) = points
-                .iter()
-                .fold((0.0, 0.0), |(a, b), (x, y)| (a + x / m, b + y / m));
-            let slope = points.iter().map(|(x, y)| (x - mx) * (y - my)).sum::<f64>()
-                / points.iter().map(|(x, _)| (x - mx).powi(2)).sum::<f64>();
-            let prefactor = (my - slope * mx).exp();
+            let (slope, intercept) = common::least_squares_line(&points);
+            let prefactor = intercept.exp();
             eprintln!("target df {df} kf {kf}: fitted D_f {slope:.5}, k_f {prefactor:.5}");
             assert!((slope - df).abs() < 0.02, "D_f {slope} against {df}");
             assert!(

@@ -9,6 +9,8 @@
 //!
 //! Release builds only (`cargo test --release`).
 
+mod common;
+
 use dustagg::aggregate::Aggregate;
 use dustagg::growth::{grow, Growth, GrowthError, GrowthParams};
 use dustagg::mass::radius_of_gyration;
@@ -112,12 +114,7 @@ fn polydisperse_tunable_aggregates_follow_their_law_with_exact_contacts() {
             if points.len() < 2 {
                 continue;
             }
-            let m = points.len() as f64;
-            let (mx, my) = points
-                .iter()
-                .fold((0.0, 0.0), |(a, b), (x, y)| (a + x / m, b + y / m));
-            let slope = points.iter().map(|(x, y)| (x - mx) * (y - my)).sum::<f64>()
-                / points.iter().map(|(x, _)| (x - mx).powi(2)).sum::<f64>();
+            let (slope, _) = common::least_squares_line(&points);
             eprintln!("df {df} kf {kf}: fitted D_f {slope:.5}; law reached by N = {reached}");
             assert!((slope - df).abs() < 0.02, "D_f {slope} against {df}");
         }
