@@ -297,11 +297,13 @@ fn place_polydisperse(
 ) -> Result<Placed, GrowthError> {
     let mut attempt = 0;
     loop {
-        let mut mine = radii.clone();
-        mine.rotate_left((attempt as usize) % n.max(1));
-        let placed = place_polydisperse_with(n, law, mine, &|k| {
-            event_stream(seed, StreamKind::Tunable, (attempt << 32) + k as u64)
-        });
+        let restart = RestartedStart {
+            seed,
+            kind: StreamKind::Tunable,
+            first: 0,
+            attempt,
+        };
+        let placed = place_polydisperse_with(n, law, restart.radii(&radii), &|k| restart.stream(k));
         match placed {
             Err(GrowthError::TunableInfeasible { placed, .. })
                 if placed < RESTART_BELOW && attempt + 1 < RESTARTS =>
@@ -325,6 +327,39 @@ fn place_polydisperse(
             }
             other => return other,
         }
+    }
+}
+
+/// Attempt `attempt` at placing the monomers `first..` of a run or subcluster (attempt 0 is
+/// the first start): monomer `first + k` draws from stream `attempt 2^32 + first + k` of
+/// `kind` (indices of monomers are below 2^32), and the radii are rotated left by `attempt`,
+/// so that other monomers come first. Full runs ([`place_polydisperse`]) and the subclusters
+/// of cluster-cluster runs (`tunable_cc`) restart this way, each with its own rule for when.
+pub(super) struct RestartedStart {
+    pub seed: u64,
+    pub kind: StreamKind,
+    pub first: usize,
+    pub attempt: u64,
+}
+
+impl RestartedStart {
+    /// The stream of the `k`-th monomer placed.
+    pub fn stream(&self, k: usize) -> crate::rng::EventRng {
+        event_stream(
+            self.seed,
+            self.kind,
+            (self.attempt << 32) + (self.first + k) as u64,
+        )
+    }
+
+    /// `radii` in this attempt's order.
+    pub fn radii(&self, radii: &[Real]) -> Vec<Real> {
+        let mut mine = radii.to_vec();
+        if !mine.is_empty() {
+            let turn = (self.attempt as usize) % mine.len();
+            mine.rotate_left(turn);
+        }
+        mine
     }
 }
 

@@ -43,7 +43,9 @@
 //!   own stream, so the bytes do not depend on the thread count.
 
 use super::progress::GrowthStats;
-use super::tunable::{place_monodisperse_with, place_polydisperse_with, FractalLaw, TunableGrowth};
+use super::tunable::{
+    place_monodisperse_with, place_polydisperse_with, FractalLaw, RestartedStart, TunableGrowth,
+};
 use super::GrowthError;
 use crate::grid::SpatialGrid;
 use crate::math::{
@@ -342,21 +344,18 @@ fn subcluster_attempt(
     (start, end): (usize, usize),
     attempt: u64,
 ) -> Result<Cluster, (u64, u64, String)> {
-    let stream = |k: usize| {
-        event_stream(
-            seed,
-            StreamKind::TunableSubcluster,
-            (attempt << 32) + (start + k) as u64,
-        )
+    let restart = RestartedStart {
+        seed,
+        kind: StreamKind::TunableSubcluster,
+        first: start,
+        attempt,
     };
+    let stream = |k: usize| restart.stream(k);
     let placed = match radii {
         None => place_monodisperse_with(end - start, law, Vec::new(), &stream)
             .map(|(p, t)| (p, Vec::new(), t)),
         Some(r) => {
-            let mut mine = r[start..end].to_vec();
-            let turn = (attempt as usize) % mine.len();
-            mine.rotate_left(turn);
-            place_polydisperse_with(end - start, law, mine, &stream)
+            place_polydisperse_with(end - start, law, restart.radii(&r[start..end]), &stream)
         }
     };
     match placed {
