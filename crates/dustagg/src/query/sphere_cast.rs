@@ -239,19 +239,18 @@ struct Ray<const SEGMENT: bool> {
 
 impl<const SEGMENT: bool> Ray<SEGMENT> {
     /// Offers stored point `index` if its coarse centre `coarse` could touch the ray before
-    /// the best contact so far. The coarse test rejects only points whose exact test would:
-    /// a contact at `t` has the centre within `contact` of the ray line and `t >=
-    /// t_closest - contact`, and the coarse centre is within `coarse_contact - contact` of
-    /// the exact one.
+    /// the best contact so far. The exact centre lies within `coarse_contact - contact` of the
+    /// coarse one, so the ball of radius `contact` about it lies inside the ball of radius
+    /// `coarse_contact` about the coarse centre: a ray that misses the larger ball, or enters
+    /// it after the best contact, cannot touch the exact one earlier, and only such points
+    /// are left out.
     #[inline]
     fn offer_coarse(&self, grid: &SpatialGrid, best: &mut BestHit, index: u32, coarse: Point) {
         let v = coarse - self.origin;
         let along = v.dot(self.direction);
-        if along - self.coarse_contact > best.bound() {
-            return;
-        }
+        let reach2 = self.coarse_contact * self.coarse_contact;
         let across2 = v.length_squared() - along * along;
-        if across2 > self.coarse_contact * self.coarse_contact {
+        if across2 > reach2 || along - (reach2 - across2).sqrt() > best.bound() {
             return;
         }
         self.offer(best, index, grid.position(index));
@@ -423,6 +422,42 @@ mod tests {
                     sphere_cast(&grid, origin, direction, 200.0),
                     sphere_cast_brute_force(&points, origin, direction, 200.0),
                     "case {case}"
+                );
+            }
+        }
+    }
+
+    /// Rays that graze a sphere within 1e-9 of the contact distance, or that end within 1e-9
+    /// of a contact, near the origin and up to 1e6 r0 from it: the coarse test of the grid
+    /// must keep every such sphere (its centre is known there to about 1e-6 only).
+    #[test]
+    fn grazing_rays_and_contacts_at_the_segment_end_agree_with_brute_force() {
+        use crate::math::orthonormal_basis;
+        for (case, shift) in [0.0, 1e3, 1e6].into_iter().enumerate() {
+            let mut rng = event_stream(case as u64, StreamKind::Analysis, 9);
+            let origin_of_cloud = random_unit_vector(&mut rng) * shift;
+            let points: Vec<Point> = (0..300)
+                .map(|_| {
+                    origin_of_cloud + random_unit_vector(&mut rng) * 25.0 * rng.random::<f64>()
+                })
+                .collect();
+            let grid = SpatialGrid::from_points(&points);
+            for k in 0..400 {
+                let c = points[k % points.len()];
+                let direction = random_unit_vector(&mut rng);
+                let (e1, _) = orthonormal_basis(direction);
+                let eps = if k % 2 == 0 { 1e-9 } else { -1e-9 };
+                let (origin, max) = if k % 4 < 2 {
+                    // Closest approach 2 +- 1e-9 from c.
+                    (c - direction * 6.0 + e1 * (CONTACT_DISTANCE + eps), 12.0)
+                } else {
+                    // Head-on, the segment ending 1e-9 before or after the contact.
+                    (c - direction * 5.0, 3.0 + eps)
+                };
+                assert_eq!(
+                    sphere_cast(&grid, origin, direction, max),
+                    sphere_cast_brute_force(&points, origin, direction, max),
+                    "shift {shift}, ray {k}"
                 );
             }
         }
