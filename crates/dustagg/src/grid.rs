@@ -171,7 +171,6 @@ pub struct SpatialGrid {
     dense: Vec<DenseBlock>,
     /// Monomers from which a block switches to the dense layout.
     dense_from: usize,
-    len: usize,
     lower: Point,
     upper: Point,
     /// Largest squared distance of a stored centre from the coordinate origin.
@@ -246,7 +245,6 @@ impl SpatialGrid {
             blocks: Vec::new(),
             dense: Vec::new(),
             dense_from: DENSE_FROM,
-            len: 0,
             lower: Point::splat(Real::INFINITY),
             upper: Point::splat(Real::NEG_INFINITY),
             max_norm_squared: Real::NEG_INFINITY,
@@ -283,12 +281,12 @@ impl SpatialGrid {
 
     /// Number of points stored.
     pub fn len(&self) -> usize {
-        self.len
+        self.positions.len()
     }
 
     /// Whether no point is stored.
     pub fn is_empty(&self) -> bool {
-        self.len == 0
+        self.positions.is_empty()
     }
 
     /// All positions in insertion order.
@@ -324,7 +322,7 @@ impl SpatialGrid {
     /// points come close together, so per-point queries made in this order find their
     /// neighbours' memory already in cache.
     pub fn indices_in_spatial_order(&self) -> Vec<u32> {
-        let mut order = Vec::with_capacity(self.len);
+        let mut order = Vec::with_capacity(self.positions.len());
         for entries in self
             .dense
             .iter()
@@ -388,7 +386,7 @@ impl SpatialGrid {
     /// block (a cube of 17 r0) would hold more than 65535 points, which only heavily
     /// overlapping input can do.
     pub fn try_insert(&mut self, p: Point) -> Result<u32, GridFull> {
-        let index = u32::try_from(self.len)
+        let index = u32::try_from(self.positions.len())
             .ok()
             .filter(|&i| i != u32::MAX)
             .ok_or(GridFull)?;
@@ -414,7 +412,6 @@ impl SpatialGrid {
                 b = self.make_dense(block_of_cell(cell), b);
             }
         }
-        self.len += 1;
         self.positions.push(p);
         self.lower = self.lower.min(p);
         self.upper = self.upper.max(p);
