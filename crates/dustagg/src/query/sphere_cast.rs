@@ -243,14 +243,28 @@ impl<const SEGMENT: bool> Ray<SEGMENT> {
     /// coarse one, so the ball of radius `contact` about it lies inside the ball of radius
     /// `coarse_contact` about the coarse centre: a ray that misses the larger ball, or enters
     /// it after the best contact, cannot touch the exact one earlier, and only such points
-    /// are left out.
+    /// are left out. So are the points behind the start: a sphere cast has no contact with a
+    /// centre it does not approach ([`time_of_approach`]), and a centre whose coarse position
+    /// lies more than the coarse error behind the start is not approached. (A segment cast
+    /// hits a start within reach whatever the direction, so it leaves out only the balls that
+    /// lie wholly behind the start.) Brownian steps start next to monomers, and without this
+    /// test most of their candidates were the monomers they move away from, each an exact
+    /// centre read from memory.
     #[inline]
     fn offer_coarse(&self, grid: &SpatialGrid, best: &mut BestHit, index: u32, coarse: Point) {
         let v = coarse - self.origin;
         let along = v.dot(self.direction);
+        let slack = self.coarse_contact - self.contact;
+        if !SEGMENT && along < -slack {
+            return;
+        }
         let reach2 = self.coarse_contact * self.coarse_contact;
         let across2 = v.length_squared() - along * along;
-        if across2 > reach2 || along - (reach2 - across2).sqrt() > best.bound() {
+        if across2 > reach2 {
+            return;
+        }
+        let half_chord = (reach2 - across2).sqrt();
+        if along - half_chord > best.bound() || along + half_chord < 0.0 {
             return;
         }
         self.offer(best, index, grid.position(index));
