@@ -168,6 +168,8 @@ pub struct Probe {
 #[derive(Clone, Debug)]
 pub struct DistanceBound {
     levels: Vec<Level>,
+    /// The finest level kept: finer ones stay empty and are not read.
+    finest: usize,
     /// Bounding box of the points.
     lower: Point,
     upper: Point,
@@ -209,6 +211,7 @@ impl DistanceBound {
     pub fn new() -> Self {
         Self {
             levels: (0..LEVELS).map(|_| Level::default()).collect(),
+            finest: 0,
             lower: Point::splat(Real::INFINITY),
             upper: Point::splat(Real::NEG_INFINITY),
             len: 0,
@@ -218,6 +221,17 @@ impl DistanceBound {
     /// The bound for `points`.
     pub fn from_points(points: &[Point]) -> Self {
         let mut bound = Self::new();
+        points.iter().for_each(|p| bound.insert(*p));
+        bound
+    }
+
+    /// The bound for `points` without the levels finer than `finest` (cells of `FINEST_CELL
+    /// 2^finest` r0 and up): looser within a few of its finest cells, but the dilation of
+    /// each point by `CAP` cells at the finest level, most of the memory of a fluffy
+    /// aggregate's bound, shrinks with it.
+    pub fn from_points_from_level(points: &[Point], finest: usize) -> Self {
+        let mut bound = Self::new();
+        bound.finest = finest.min(LEVELS - 1);
         points.iter().for_each(|p| bound.insert(*p));
         bound
     }
@@ -238,7 +252,7 @@ impl DistanceBound {
         self.len += 1;
         self.lower = self.lower.min(p);
         self.upper = self.upper.max(p);
-        for (k, level) in self.levels.iter_mut().enumerate() {
+        for (k, level) in self.levels.iter_mut().enumerate().skip(self.finest) {
             let Some(cell) = cell_of(p, k) else { return };
             if level.occupy(cell) {
                 return;
@@ -285,7 +299,7 @@ impl DistanceBound {
         }
         // From the finest level that can beat the box up to the first level whose distance
         // is not capped (coarser levels rarely bound more, and any level is a valid bound).
-        for k in 0..LEVELS {
+        for k in self.finest..LEVELS {
             let s = cell_size(k);
             if Real::from(CAP) * s <= best {
                 continue;

@@ -90,6 +90,31 @@ fn distance_bound_is_a_lower_bound_and_reasonably_tight() {
             ratios.len() > 100 && mean >= 0.4,
             "set {s}: mean ratio {mean}"
         );
+        // Without the finest levels (the walks of two clusters keep cells of 4 r0 and up) the
+        // bound stays below the distance, and as tight as the full one (above) on the scale
+        // of its finest cells.
+        for finest in 1..=2 {
+            let coarse = DistanceBound::from_points_from_level(points, finest);
+            let cell = dustagg::distance_bound::FINEST_CELL * f64::from(1u32 << finest);
+            for _ in 0..2000 {
+                let q = points[rng.random_range(0..points.len())]
+                    + Point::new(
+                        rng.random_range(-60.0..60.0),
+                        rng.random_range(-60.0..60.0),
+                        rng.random_range(-60.0..60.0),
+                    ) * rng.random::<f64>().powi(2);
+                let d = brute_force_distance(points, q);
+                let b = coarse.lower_bound(q);
+                assert!(
+                    b <= d,
+                    "set {s}, level {finest}: bound {b} above distance {d}"
+                );
+                assert!(
+                    b >= d / 5.0 - 4.0 * cell,
+                    "set {s}, level {finest}: bound {b} for distance {d}"
+                );
+            }
+        }
     }
 }
 

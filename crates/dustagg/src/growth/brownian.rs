@@ -47,10 +47,11 @@
 //! walk of steps `L` it holds up to `O(L / R_out)`, which the `4 L` in `R_out` keeps small.
 
 use super::body::Projectile;
+use super::cover::ProjectileCover;
 use super::footprint::Footprint;
 use super::jumps::{FreeSpace, LastQuery};
 use super::steps::BrownianWalk;
-use crate::distance_bound::DistanceBound;
+use crate::distance_bound::{BoundCache, DistanceBound};
 use crate::grid::SpatialGrid;
 use crate::math::CONTACT_DISTANCE;
 use crate::math::{
@@ -67,6 +68,16 @@ const LAUNCH_MARGIN: Real = 1.0;
 
 /// Slack of the test that a step cannot reach the target (rounding of the distances).
 const REACH_SLACK: Real = 1e-6;
+
+/// Members from which a cluster walking onto another is walked with its cover
+/// ([`collide`]).
+const COVER_FROM: usize = 16;
+
+/// The finest level of the target's bound for a walk with a cover: cells of 4 r0. At the
+/// finest level (2 r0) each monomer of a fluffy target marks the cells within 10 r0 of it,
+/// 184 bytes per monomer for DLCA; from 4 r0 cells, 49, and DLCA of 2^18 walked faster with
+/// it (16.7 s against 22.8 s, the same steps and jumps within 2%).
+const COVER_FINEST_LEVEL: usize = 1;
 
 impl BrownianWalk {
     /// Radius beyond which a walker is returned to the launch sphere.
@@ -124,10 +135,14 @@ fn launch_from(
 /// First contact of the rigid body `body + walker` moving by `length` along `direction` with
 /// the spheres of `grid`, members at more than `reach + length` from `center` skipped (they
 /// cannot touch). Same result as [`crate::query::aggregate_cast`]: earliest contact, then
-/// lowest member index.
+/// lowest member index. With `near` (the body's cover and the target's distance bound), only
+/// the members that the bound does not clear of the target by `2 + length` are cast: the
+/// others cannot touch during the step, so the contact is the same.
+#[allow(clippy::too_many_arguments)]
 fn cast_body(
     grid: &SpatialGrid,
     body: &[Point],
+    near: Option<(&ProjectileCover, &DistanceBound)>,
     walker: Point,
     direction: Vector,
     length: Real,
@@ -136,10 +151,10 @@ fn cast_body(
 ) -> Option<Real> {
     let mut best: Option<Real> = None;
     let limit = reach + length + REACH_SLACK;
-    for q in body {
-        let origin = walker + *q;
+    let mut cast = |q: Point| {
+        let origin = walker + q;
         if (origin - center).length_squared() > limit * limit {
-            continue;
+            return;
         }
         let bound = best.unwrap_or(length);
         if let Some(hit) = sphere_cast(grid, origin, direction, bound) {
@@ -147,6 +162,14 @@ fn cast_body(
                 best = Some(hit.time_of_impact);
             }
         }
+    };
+    match near {
+        Some((cover, bound)) => {
+            let touch = CONTACT_DISTANCE + length + REACH_SLACK;
+            let mut cache = BoundCache::default();
+            cover.for_each_within_reach(bound, walker, touch, &mut cache, cast);
+        }
+        None => body.iter().for_each(|q| cast(*q)),
     }
     best
 }
@@ -174,15 +197,27 @@ pub(crate) fn arrive(
     walk: &BrownianWalk,
     rng: &mut EventRng,
 ) -> BrownianArrival {
+    let bound = bound.map_or(TargetBound::None, TargetBound::Center);
     arrive_traced(grid, bound, center, radius, projectile, walk, rng, &mut ())
 }
 
+/// Where the free distance of a walk comes from besides the target's bounding sphere: the
+/// target's distance bound at the walker's centre, or at the members of the projectile's
+/// cover (a walk of two clusters; module `cover`), or nothing.
+#[derive(Clone, Copy)]
+pub(crate) enum TargetBound<'a> {
+    None,
+    Center(&'a DistanceBound),
+    Members(&'a DistanceBound),
+}
+
 /// [`arrive`], telling `footprint` every reading of the target it makes: each reading of the
-/// distance bound and each cast step (the speculative walks of [`super::speculation`]).
+/// distance bound and each cast step (the speculative walks of [`super::speculation`]). The
+/// readings of a `TargetBound::Members` walk are not told (such walks are never speculative).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn arrive_traced(
     grid: &SpatialGrid,
-    bound: Option<&DistanceBound>,
+    bound: TargetBound,
     center: Point,
     radius: Real,
     projectile: &Projectile,
@@ -191,10 +226,19 @@ pub(crate) fn arrive_traced(
     footprint: &mut impl Footprint,
 ) -> BrownianArrival {
     let body = oriented(projectile, rng);
+    let cover = match bound {
+        TargetBound::Members(target) if walk.jumps => Some((ProjectileCover::new(&body), target)),
+        _ => None,
+    };
+    let near = cover.as_ref().map(|(cover, target)| (cover, *target));
     let reach = radius + projectile.radius + CONTACT_DISTANCE;
     let (spheres, mut walker, (mut direction, mut length)) = start(rng, center, reach, walk);
     let free = FreeSpace {
-        bound,
+        bound: match bound {
+            TargetBound::None => None,
+            TargetBound::Center(b) | TargetBound::Members(b) => Some(b),
+        },
+        cover: near.map(|(cover, _)| cover),
         center,
         radius,
         contact: projectile.radius + CONTACT_DISTANCE,
@@ -217,7 +261,16 @@ pub(crate) fn arrive_traced(
             if clear {
                 None
             } else {
-                cast_body(grid, &body, walker, direction, length, center, radius + 2.0)
+                cast_body(
+                    grid,
+                    &body,
+                    near,
+                    walker,
+                    direction,
+                    length,
+                    center,
+                    radius + 2.0,
+                )
             }
         };
         if let Some(t) = hit {
@@ -301,21 +354,32 @@ pub(crate) fn collide(
         radius: crate::aggregate::max_center_distance(b, Point::ZERO),
         members: b.to_vec(),
     };
-    // Inside the target's sphere a ball free of `b`'s reach plus the jump floor exists only
-    // when `a` is much larger than that; otherwise its sphere alone frees as much space, and
-    // building the bound would cost more than it saves (equal clusters of CCA).
+    // Clusters of `COVER_FROM` members or more are walked with their cover (module `cover`):
+    // fluffy clusters interpenetrate, so their bounding spheres free little space. Smaller
+    // ones use the target's bound at their centre only where `a` is much larger than their
+    // reach plus the jump floor; otherwise `a`'s sphere alone frees as much space, and
+    // building the bound would cost more than it saves.
     let floor = projectile.radius
         + CONTACT_DISTANCE
         + (super::jumps::MIN_JUMP_STEPS + 1.0) * walk.mean_free_path;
-    let bound = (walk.jumps && radius > 4.0 * floor).then(|| DistanceBound::from_points(a));
-    let arrival = arrive(
+    let members = b.len() >= COVER_FROM;
+    let finest = if members { COVER_FINEST_LEVEL } else { 0 };
+    let bound = (walk.jumps && (members || radius > 4.0 * floor))
+        .then(|| DistanceBound::from_points_from_level(a, finest));
+    let bound = match &bound {
+        None => TargetBound::None,
+        Some(bound) if members => TargetBound::Members(bound),
+        Some(bound) => TargetBound::Center(bound),
+    };
+    let arrival = arrive_traced(
         &grid,
-        bound.as_ref(),
+        bound,
         Point::ZERO,
         radius,
         &projectile,
         walk,
         rng,
+        &mut (),
     );
     b.copy_from_slice(&arrival.members);
     (arrival.steps, arrival.jumps)

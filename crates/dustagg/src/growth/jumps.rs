@@ -22,7 +22,10 @@
 //!   the walk is the step walk draw for draw (the ballistic limit is unchanged).
 //!
 //! The free distance is `max(DistanceBound, distance to the target's bounding sphere)` minus
-//! the projectile's radius and the contact distance 2 ([`crate::distance_bound`]). A
+//! the projectile's radius and the contact distance 2 ([`crate::distance_bound`]). A cluster
+//! walking onto another cluster (DLCA) asks the bound at the balls of its cover instead of at
+//! its centre ([`super::cover`]): the free distance is then the smallest of its members'
+//! bounds minus 2, which stays large while two fluffy clusters interpenetrate. A
 //! spinning target ([`spinning_free_radius`]) turns during a jump, so only its bounding
 //! sphere, which every orientation keeps, is used.
 //!
@@ -40,9 +43,10 @@
 //! sum as one rotation neglects the non-commutation of the many small turns, a second-order
 //! effect for small turns and none once the orientation is uniform.
 
+use super::cover::ProjectileCover;
 use super::footprint::Footprint;
 use crate::distance_bound::{BoundCache, DistanceBound, Probe};
-use crate::math::{random_rotation, random_unit_vector, Point, Real, Rotation};
+use crate::math::{random_rotation, random_unit_vector, Point, Real, Rotation, CONTACT_DISTANCE};
 use crate::motion::{thermal_angular_velocity, ThermalBody};
 use crate::rng::EventRng;
 
@@ -82,7 +86,9 @@ impl LastQuery {
         self.free = 0.0;
     }
 
-    /// A lower bound on the distance from `p` to every target monomer.
+    /// The free distance at `p`: every projectile member lies at least this minus the
+    /// projectile's radius from every target monomer (for a walker without a cover, a lower
+    /// bound on the distance from `p` itself).
     #[inline]
     pub(crate) fn free_at(&self, p: Point) -> Real {
         self.free - (p - self.at).length()
@@ -90,9 +96,11 @@ impl LastQuery {
 }
 
 /// The free region of a walk: the target's distance bound (`None`: bounding sphere only) and
-/// sphere, the projectile's contact reach (its radius plus 2), and the step length.
+/// sphere, the projectile's contact reach (its radius plus 2), the step length, and a cover
+/// of the projectile's members (`None`: its bounding sphere only; used with `bound`).
 pub(crate) struct FreeSpace<'a> {
     pub bound: Option<&'a DistanceBound>,
+    pub cover: Option<&'a ProjectileCover>,
     pub center: Point,
     pub radius: Real,
     pub contact: Real,
@@ -100,8 +108,8 @@ pub(crate) struct FreeSpace<'a> {
 }
 
 impl FreeSpace<'_> {
-    /// A lower bound on the distance from `p` to every target monomer, and the reading of the
-    /// bound it took (`None` where the bounding sphere alone decides).
+    /// The free distance at `p` (see [`LastQuery::free_at`]), and the reading of the bound it
+    /// took (`None` where the bounding sphere or the cover decides).
     pub(crate) fn free_distance(&self, p: Point, cache: &mut BoundCache) -> (Real, Option<Probe>) {
         let sphere = (p - self.center).length() - self.radius;
         let threshold = self.contact + (MIN_JUMP_STEPS + 1.0) * self.step;
@@ -109,12 +117,21 @@ impl FreeSpace<'_> {
         if sphere >= threshold {
             (sphere, None)
         } else {
-            match self.bound {
-                Some(bound) => {
+            match (self.bound, self.cover) {
+                // The members' gap `g` to the target frees the walker's centre by `g` plus
+                // the projectile's radius, in the terms of the bounding sphere.
+                (Some(bound), Some(cover)) => {
+                    let radius = self.contact - CONTACT_DISTANCE;
+                    let free = cover
+                        .gap_at_least(bound, p, threshold - radius, cache)
+                        .map_or(sphere, |gap| sphere.max(gap + radius));
+                    (free, None)
+                }
+                (Some(bound), None) => {
                     let probe = bound.probe(p, cache);
                     (sphere.max(probe.value), Some(probe))
                 }
-                None => (sphere, None),
+                (None, _) => (sphere, None),
             }
         }
     }
@@ -177,6 +194,7 @@ pub(crate) fn spinning_free_radius(
 ) -> Option<Real> {
     FreeSpace {
         bound: None,
+        cover: None,
         center,
         radius,
         contact,

@@ -31,6 +31,7 @@ mod arrival;
 mod body;
 pub mod brownian;
 mod cca;
+mod cover;
 mod error;
 mod footprint;
 mod hierarchical;

@@ -20,6 +20,7 @@
 pub(crate) use super::arrival::SequentialRun;
 use super::arrival::{arrive, arrive_spinning, Arrival, Placed};
 use super::body::Projectile;
+use super::brownian::TargetBound;
 use super::jumps::FreeSpace;
 use super::migration::{migrate, Migration, MIGRATION_REACH};
 use super::progress::{Advanced, GrowthStats, Progress};
@@ -209,7 +210,7 @@ impl Growing {
                 };
                 let arrival = super::brownian::arrive_traced(
                     target.grid(),
-                    bound,
+                    bound.map_or(TargetBound::None, TargetBound::Center),
                     center,
                     radius,
                     &projectile,
@@ -248,6 +249,7 @@ impl Growing {
             let bound_now = self.target.distance_bound();
             let free = FreeSpace {
                 bound: bound_now,
+                cover: None,
                 center,
                 radius,
                 contact: projectile.radius + CONTACT_DISTANCE,
