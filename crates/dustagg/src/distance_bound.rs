@@ -124,18 +124,27 @@ impl Level {
                         let hi = (cell[axis] + reach).min(origin[axis] + BLOCK_CELLS - 1);
                         lo..=hi
                     };
-                    let (xs, ys, zs) = (range(0), range(1), range(2));
+                    let (ys, zs) = (range(1), range(2));
+                    // The x distance of each cell of a block row, `u8::MAX` beyond the reach
+                    // (it lowers nothing), so that a row is lowered as one 8-byte lane.
+                    let across: [u8; BLOCK_CELLS as usize] = std::array::from_fn(|i| {
+                        let dx = (origin[0] + i as i64 - cell[0]).abs();
+                        if dx <= reach {
+                            dx as u8
+                        } else {
+                            u8::MAX
+                        }
+                    });
                     let block = self.block_mut([bx, by, bz]);
                     for z in zs {
                         for y in ys.clone() {
-                            let dyz = (z - cell[2]).abs().max((y - cell[1]).abs());
+                            let dyz = (z - cell[2]).abs().max((y - cell[1]).abs()) as u8;
                             let row = (((z - origin[2]) << (2 * BLOCK_SHIFT))
                                 | ((y - origin[1]) << BLOCK_SHIFT))
                                 as usize;
-                            for x in xs.clone() {
-                                let d = dyz.max((x - cell[0]).abs()) as u8;
-                                let slot = &mut block[row + (x - origin[0]) as usize];
-                                *slot = (*slot).min(d);
+                            let lane = &mut block[row..row + BLOCK_CELLS as usize];
+                            for (slot, dx) in lane.iter_mut().zip(across) {
+                                *slot = (*slot).min(dx.max(dyz));
                             }
                         }
                     }
