@@ -47,11 +47,11 @@
 //! walk of steps `L` it holds up to `O(L / R_out)`, which the `4 L` in `R_out` keeps small.
 
 use super::body::Projectile;
-use super::cover::ProjectileCover;
+use super::cover::{NearMembers, ProjectileCover};
 use super::footprint::Footprint;
 use super::jumps::{FreeSpace, LastQuery};
 use super::steps::BrownianWalk;
-use crate::distance_bound::{BoundCache, DistanceBound};
+use crate::distance_bound::DistanceBound;
 use crate::grid::SpatialGrid;
 use crate::math::CONTACT_DISTANCE;
 use crate::math::{
@@ -78,6 +78,12 @@ const COVER_FROM: usize = 16;
 /// 184 bytes per monomer for DLCA; from 4 r0 cells, 49, and DLCA of 2^18 walked faster with
 /// it (16.7 s against 22.8 s, the same steps and jumps within 2%).
 const COVER_FINEST_LEVEL: usize = 1;
+
+/// How far, in steps, a walker with a cover moves before the list of its members near the
+/// target is made again (`cover::NearMembers`). DLCA of 2^18 at L = 1 grew in 5.1-5.3 s with
+/// 3, 5.3-5.7 s with 2, and 7.0-7.1 s reading the bound at every step; at L = 10 the margin
+/// made no difference.
+const NEAR_MARGIN_STEPS: Real = 3.0;
 
 impl BrownianWalk {
     /// Radius beyond which a walker is returned to the launch sphere.
@@ -135,14 +141,13 @@ fn launch_from(
 /// First contact of the rigid body `body + walker` moving by `length` along `direction` with
 /// the spheres of `grid`, members at more than `reach + length` from `center` skipped (they
 /// cannot touch). Same result as [`crate::query::aggregate_cast`]: earliest contact, then
-/// lowest member index. With `near` (the body's cover and the target's distance bound), only
-/// the members that the bound does not clear of the target by `2 + length` are cast: the
-/// others cannot touch during the step, so the contact is the same.
+/// lowest member index. With `near` (a walk with a cover), only the members on its list are
+/// cast: the others cannot touch during the step, so the contact is the same.
 #[allow(clippy::too_many_arguments)]
 fn cast_body(
     grid: &SpatialGrid,
     body: &[Point],
-    near: Option<(&ProjectileCover, &DistanceBound)>,
+    near: Option<&mut NearMembers>,
     walker: Point,
     direction: Vector,
     length: Real,
@@ -151,10 +156,17 @@ fn cast_body(
 ) -> Option<Real> {
     let mut best: Option<Real> = None;
     let limit = reach + length + REACH_SLACK;
-    let mut cast = |q: Point| {
-        let origin = walker + q;
+    let members = match near {
+        Some(near) => {
+            debug_assert!(CONTACT_DISTANCE + length <= near.step_reach());
+            near.at(walker)
+        }
+        None => body,
+    };
+    for q in members {
+        let origin = walker + *q;
         if (origin - center).length_squared() > limit * limit {
-            return;
+            continue;
         }
         let bound = best.unwrap_or(length);
         if let Some(hit) = sphere_cast(grid, origin, direction, bound) {
@@ -162,14 +174,6 @@ fn cast_body(
                 best = Some(hit.time_of_impact);
             }
         }
-    };
-    match near {
-        Some((cover, bound)) => {
-            let touch = CONTACT_DISTANCE + length + REACH_SLACK;
-            let mut cache = BoundCache::default();
-            cover.for_each_within_reach(bound, walker, touch, &mut cache, cast);
-        }
-        None => body.iter().for_each(|q| cast(*q)),
     }
     best
 }
@@ -230,7 +234,11 @@ pub(crate) fn arrive_traced(
         TargetBound::Members(target) if walk.jumps => Some((ProjectileCover::new(&body), target)),
         _ => None,
     };
-    let near = cover.as_ref().map(|(cover, target)| (cover, *target));
+    let margin = NEAR_MARGIN_STEPS * walk.mean_free_path;
+    let step_reach = CONTACT_DISTANCE + walk.mean_free_path + REACH_SLACK;
+    let mut near = cover
+        .as_ref()
+        .map(|(cover, target)| NearMembers::new(cover, target, step_reach, margin));
     let reach = radius + projectile.radius + CONTACT_DISTANCE;
     let (spheres, mut walker, (mut direction, mut length)) = start(rng, center, reach, walk);
     let free = FreeSpace {
@@ -238,7 +246,7 @@ pub(crate) fn arrive_traced(
             TargetBound::None => None,
             TargetBound::Center(b) | TargetBound::Members(b) => Some(b),
         },
-        cover: near.map(|(cover, _)| cover),
+        cover: cover.as_ref().map(|(cover, _)| cover),
         center,
         radius,
         contact: projectile.radius + CONTACT_DISTANCE,
@@ -264,7 +272,7 @@ pub(crate) fn arrive_traced(
                 cast_body(
                     grid,
                     &body,
-                    near,
+                    near.as_mut(),
                     walker,
                     direction,
                     length,

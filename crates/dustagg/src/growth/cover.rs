@@ -228,6 +228,65 @@ impl ProjectileCover {
     }
 }
 
+/// The members of a walking cover that may touch the target during the next steps: those
+/// whose bound, when the list was made with the walker at `at`, was at most the contact
+/// distance plus the longest step plus `margin`. The distance to the target is 1-Lipschitz in
+/// the walker's position, so while the walker stays within `margin` of `at`, every member
+/// that can touch during a step is on the list, and the steps cast the list without reading
+/// the bound again.
+pub(crate) struct NearMembers<'a> {
+    cover: &'a ProjectileCover,
+    bound: &'a DistanceBound,
+    /// Contact distance plus the longest step: the reach of one step.
+    step_reach: Real,
+    margin: Real,
+    at: Point,
+    members: Vec<Point>,
+    cache: BoundCache,
+}
+
+impl<'a> NearMembers<'a> {
+    /// An empty list for steps of at most `step_reach` (contact plus step), made again after
+    /// the walker moves `margin`.
+    pub(crate) fn new(
+        cover: &'a ProjectileCover,
+        bound: &'a DistanceBound,
+        step_reach: Real,
+        margin: Real,
+    ) -> Self {
+        Self {
+            cover,
+            bound,
+            step_reach,
+            margin,
+            at: Point::splat(Real::INFINITY),
+            members: Vec::new(),
+            cache: BoundCache::default(),
+        }
+    }
+
+    /// Contact distance plus the longest step the list serves.
+    pub(crate) fn step_reach(&self) -> Real {
+        self.step_reach
+    }
+
+    /// Every member (body frame) that may touch the target during a step of at most the step
+    /// reach from `walker` (and maybe more).
+    pub(crate) fn at(&mut self, walker: Point) -> &[Point] {
+        if (walker - self.at).length_squared() > self.margin * self.margin {
+            self.at = walker;
+            self.members.clear();
+            let reach = self.step_reach + self.margin;
+            let members = &mut self.members;
+            self.cover
+                .for_each_within_reach(self.bound, walker, reach, &mut self.cache, |q| {
+                    members.push(q)
+                });
+        }
+        &self.members
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -304,5 +363,36 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn the_near_list_holds_every_member_a_step_can_bring_into_contact() {
+        let target = cloud(400, 50.0, 7);
+        let bound = DistanceBound::from_points_from_level(&target, 1);
+        let members = cloud(500, 40.0, 8);
+        let cover = ProjectileCover::new(&members);
+        let (step_reach, margin) = (3.0, 2.5);
+        let mut near = NearMembers::new(&cover, &bound, step_reach, margin);
+        let mut rng = event_stream(9, StreamKind::Analysis, 2);
+        let mut walker = Point::new(30.0, -10.0, 5.0);
+        let mut rebuilt = 0;
+        for _ in 0..2000 {
+            walker += Point::new(
+                rng.random::<Real>() - 0.5,
+                rng.random::<Real>() - 0.5,
+                rng.random::<Real>() - 0.5,
+            );
+            let before = near.at;
+            let list = near.at(walker).to_vec();
+            rebuilt += usize::from(near.at != before);
+            for q in &members {
+                let touchable = target
+                    .iter()
+                    .any(|t| (walker + *q - *t).length() <= step_reach);
+                assert!(!touchable || list.contains(q), "member {q} missing");
+            }
+        }
+        // The list is reused: made again only after the walker strays the margin.
+        assert!(rebuilt > 10 && rebuilt < 1000, "{rebuilt} rebuilds");
     }
 }
