@@ -8,7 +8,7 @@
 //! walk spends most of its steps, and each step casts every member. With the cover,
 //!
 //! - a jump is made wherever every member is farther than `2 + 5 L` from every target
-//!   monomer (the floor of [`super::jumps`]), the smallest of the members' bounds found by
+//!   monomer (the floor of the module `jumps`), the smallest of the members' bounds found by
 //!   branch and bound over the balls (a ball whose bound already exceeds the best member's is
 //!   not opened);
 //! - a step casts only the members that the bound cannot clear of the target by the contact
