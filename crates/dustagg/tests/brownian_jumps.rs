@@ -38,6 +38,17 @@ fn brute_force_distance(points: &[Point], q: Point) -> f64 {
 
 /// The bound against the brute force: never above it; over queries at true distances of
 /// 8-200 r0, never below a fifth of it less 8 r0 and on average at least 0.4 of it.
+/// A query point about a random one of `points`, offset within the cube of half-edge
+/// `spread` scaled by a squared uniform (so that near points are frequent).
+fn query_near(rng: &mut impl rand::Rng, points: &[Point], spread: f64) -> Point {
+    points[rng.random_range(0..points.len())]
+        + Point::new(
+            rng.random_range(-spread..spread),
+            rng.random_range(-spread..spread),
+            rng.random_range(-spread..spread),
+        ) * rng.random::<f64>().powi(2)
+}
+
 #[test]
 fn distance_bound_is_a_lower_bound_and_reasonably_tight() {
     let mut rng = event_stream(3, StreamKind::Analysis, 1);
@@ -64,12 +75,7 @@ fn distance_bound_is_a_lower_bound_and_reasonably_tight() {
                 continue;
             }
             for _ in 0..20 {
-                let q = prefix[rng.random_range(0..prefix.len())]
-                    + Point::new(
-                        rng.random_range(-150.0..150.0),
-                        rng.random_range(-150.0..150.0),
-                        rng.random_range(-150.0..150.0),
-                    ) * rng.random::<f64>().powi(2);
+                let q = query_near(&mut rng, prefix, 150.0);
                 let d = brute_force_distance(prefix, q);
                 let b = bound.lower_bound(q);
                 assert!(b <= d, "set {s}: bound {b} above distance {d} at {q}");
@@ -97,12 +103,7 @@ fn distance_bound_is_a_lower_bound_and_reasonably_tight() {
             let coarse = DistanceBound::from_points_from_level(points, finest);
             let cell = dustagg::distance_bound::FINEST_CELL * f64::from(1u32 << finest);
             for _ in 0..2000 {
-                let q = points[rng.random_range(0..points.len())]
-                    + Point::new(
-                        rng.random_range(-60.0..60.0),
-                        rng.random_range(-60.0..60.0),
-                        rng.random_range(-60.0..60.0),
-                    ) * rng.random::<f64>().powi(2);
+                let q = query_near(&mut rng, points, 60.0);
                 let d = brute_force_distance(points, q);
                 let b = coarse.lower_bound(q);
                 assert!(
