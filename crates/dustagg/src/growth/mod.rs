@@ -18,6 +18,7 @@
 //! | `progress`, `trials` | [`Progress`], stopping, [`GrowthStats`]; first-success search |
 //! | `body`, `target`, `migration` | [`Projectile`] and [`ProjectileSource`]; the growing target; BAM1/BAM2 migration |
 //! | `speculation` | what a Brownian walk read of its target, and whether monomers added since change it |
+//! | `cover` | bounding balls over a cluster projectile's members, for cluster-cluster walks |
 //! | `jumps` | first-passage jumps of Brownian walks across free space (walk-on-spheres) |
 //! | [`brownian`] | Brownian walks onto a fixed or a spinning target |
 //! | `arrival` | one arrival of sequential growth: straight or spinning, with migration |
