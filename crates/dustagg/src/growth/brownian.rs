@@ -141,13 +141,12 @@ fn launch_from(
 /// First contact of the rigid body `body + walker` moving by `length` along `direction` with
 /// the spheres of `grid`, members at more than `reach + length` from `center` skipped (they
 /// cannot touch). Same result as [`crate::query::aggregate_cast`]: earliest contact, then
-/// lowest member index. With `near` (a walk with a cover), only the members on its list are
-/// cast: the others cannot touch during the step, so the contact is the same.
-#[allow(clippy::too_many_arguments)]
+/// lowest member index. A walk with a cover passes only the members on its list of those
+/// near the target (`cover::NearMembers`): the others cannot touch during the step, so the
+/// contact is the same.
 fn cast_body(
     grid: &SpatialGrid,
     body: &[Point],
-    near: Option<&mut NearMembers>,
     walker: Point,
     direction: Vector,
     length: Real,
@@ -156,14 +155,7 @@ fn cast_body(
 ) -> Option<Real> {
     let mut best: Option<Real> = None;
     let limit = reach + length + REACH_SLACK;
-    let members = match near {
-        Some(near) => {
-            debug_assert!(CONTACT_DISTANCE + length <= near.step_reach());
-            near.at(walker)
-        }
-        None => body,
-    };
-    for q in members {
+    for q in body {
         let origin = walker + *q;
         if (origin - center).length_squared() > limit * limit {
             continue;
@@ -229,10 +221,13 @@ pub(crate) fn arrive_traced(
     rng: &mut EventRng,
     footprint: &mut impl Footprint,
 ) -> BrownianArrival {
-    let body = oriented(projectile, rng);
-    let cover = match bound {
-        TargetBound::Members(target) if walk.jumps => Some((ProjectileCover::new(&body), target)),
-        _ => None,
+    // A walk with a cover holds the members only in the cover.
+    let (body, cover) = match bound {
+        TargetBound::Members(target) if walk.jumps => {
+            let cover = ProjectileCover::new(oriented(projectile, rng));
+            (Vec::new(), Some((cover, target)))
+        }
+        _ => (oriented(projectile, rng), None),
     };
     let margin = NEAR_MARGIN_STEPS * walk.mean_free_path;
     let step_reach = CONTACT_DISTANCE + walk.mean_free_path + REACH_SLACK;
@@ -269,10 +264,16 @@ pub(crate) fn arrive_traced(
             if clear {
                 None
             } else {
+                let members = match near.as_mut() {
+                    Some(near) => {
+                        debug_assert!(CONTACT_DISTANCE + length <= near.step_reach());
+                        near.at(walker)
+                    }
+                    None => &body,
+                };
                 cast_body(
                     grid,
-                    &body,
-                    near.as_mut(),
+                    members,
                     walker,
                     direction,
                     length,
@@ -283,7 +284,10 @@ pub(crate) fn arrive_traced(
         };
         if let Some(t) = hit {
             walker += direction * t;
-            let members = body.iter().map(|q| walker + *q).collect();
+            let members = match &cover {
+                Some((cover, _)) => cover.placed(walker),
+                None => body.iter().map(|q| walker + *q).collect(),
+            };
             return BrownianArrival {
                 members,
                 steps,

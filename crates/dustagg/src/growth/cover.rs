@@ -45,6 +45,8 @@ struct Ball {
 pub(crate) struct ProjectileCover {
     /// The members, in Morton order.
     members: Vec<Point>,
+    /// `order[k]`: the index, among the members as given, of `members[k]`.
+    order: Vec<u32>,
     /// `levels[0]` groups members; `levels[k + 1]` groups balls of `levels[k]`; the last level
     /// holds one ball.
     levels: Vec<Vec<Ball>>,
@@ -76,8 +78,10 @@ fn bounding_ball(points: impl Iterator<Item = (Point, Real)> + Clone) -> (Point,
 }
 
 impl ProjectileCover {
-    /// The cover of `members` (body frame; at least one).
-    pub(crate) fn new(members: &[Point]) -> Self {
+    /// The cover of `members` (body frame; at least one), which it takes over: a walk with a
+    /// cover holds its members only here, and [`ProjectileCover::placed`] gives them back in
+    /// their order.
+    pub(crate) fn new(members: Vec<Point>) -> Self {
         let lower = members
             .iter()
             .fold(Point::splat(Real::INFINITY), |lo, p| lo.min(*p));
@@ -85,33 +89,51 @@ impl ProjectileCover {
             let cell = ((*p - lower) / ORDER_CELL).floor();
             spread(cell.x as u64) | (spread(cell.y as u64) << 1) | (spread(cell.z as u64) << 2)
         };
-        let mut members = members.to_vec();
-        members.sort_by_cached_key(key);
-        let mut levels: Vec<Vec<Ball>> = Vec::new();
-        let mut below: Vec<(Point, Real)> = members.iter().map(|p| (*p, 0.0)).collect();
-        loop {
-            let level: Vec<Ball> = below
+        let mut order: Vec<u32> = (0..members.len() as u32).collect();
+        order.sort_by_cached_key(|&i| key(&members[i as usize]));
+        let members: Vec<Point> = order.iter().map(|&i| members[i as usize]).collect();
+        let group = |k: usize, balls: &[(Point, Real)]| {
+            let (center, radius) = bounding_ball(balls.iter().copied());
+            let first = (k * FAN) as u32;
+            Ball {
+                center,
+                radius,
+                first,
+                end: first + balls.len() as u32,
+            }
+        };
+        let lowest: Vec<Ball> = members
+            .chunks(FAN)
+            .enumerate()
+            .map(|(k, chunk)| {
+                let points: Vec<(Point, Real)> = chunk.iter().map(|p| (*p, 0.0)).collect();
+                group(k, &points)
+            })
+            .collect();
+        let mut levels = vec![lowest];
+        while let Some(below) = levels.last().filter(|level| level.len() > 1) {
+            let balls: Vec<(Point, Real)> = below.iter().map(|b| (b.center, b.radius)).collect();
+            let level = balls
                 .chunks(FAN)
                 .enumerate()
-                .map(|(k, group)| {
-                    let (center, radius) = bounding_ball(group.iter().copied());
-                    let first = (k * FAN) as u32;
-                    Ball {
-                        center,
-                        radius,
-                        first,
-                        end: first + group.len() as u32,
-                    }
-                })
+                .map(|(k, chunk)| group(k, chunk))
                 .collect();
-            below = level.iter().map(|b| (b.center, b.radius)).collect();
-            let top = level.len() == 1;
             levels.push(level);
-            if top {
-                break;
-            }
         }
-        Self { members, levels }
+        Self {
+            members,
+            order,
+            levels,
+        }
+    }
+
+    /// The members, moved by `walker`, in the order they were given.
+    pub(crate) fn placed(&self, walker: Point) -> Vec<Point> {
+        let mut placed = vec![Point::ZERO; self.members.len()];
+        for (q, &i) in self.members.iter().zip(&self.order) {
+            placed[i as usize] = walker + *q;
+        }
+        placed
     }
 
     /// The smallest lower bound, over the members with the walker at `walker`, on their
@@ -319,8 +341,12 @@ mod tests {
         let bound = DistanceBound::from_points(&target);
         for (n, seed) in [(1, 2), (7, 3), (9, 4), (300, 5), (1000, 6)] {
             let members = cloud(n, 40.0, seed);
-            let cover = ProjectileCover::new(&members);
+            let cover = ProjectileCover::new(members.clone());
             assert_eq!(cover.members.len(), n);
+            // The members come back in their order.
+            let shift = Point::new(3.0, -7.5, 0.25);
+            let expected: Vec<Point> = members.iter().map(|q| shift + *q).collect();
+            assert_eq!(cover.placed(shift), expected);
             let mut rng = event_stream(seed, StreamKind::Analysis, 1);
             for _ in 0..200 {
                 let walker = Point::new(
@@ -370,7 +396,7 @@ mod tests {
         let target = cloud(400, 50.0, 7);
         let bound = DistanceBound::from_points_from_level(&target, 1);
         let members = cloud(500, 40.0, 8);
-        let cover = ProjectileCover::new(&members);
+        let cover = ProjectileCover::new(members.clone());
         let (step_reach, margin) = (3.0, 2.5);
         let mut near = NearMembers::new(&cover, &bound, step_reach, margin);
         let mut rng = event_stream(9, StreamKind::Analysis, 2);
