@@ -4,21 +4,27 @@
 //! Meakin 1989, Phys. Rev. A 40, 428, for off-lattice DLA).
 //!
 //! It is a pyramid of coarse distance maps: level `k` has cubic cells of `FINEST_CELL * 2^k`
-//! r0, and each cell keeps its Chebyshev distance, in cells, to the nearest cell that holds a
-//! centre, capped at `CAP`. A point whose cell has distance `D >= 1` is at least
-//! `(D - 1) s + g` from every centre (`s` the cell edge, `g` the point's distance to the
-//! nearest face of its own cell): every occupied cell lies `D` or more cells away along some
-//! axis. The levels are read from the finest one that can beat the distance to the points'
-//! bounding box up to the first whose distance is below the cap, and the largest bound is
-//! kept. It never exceeds the true distance and is within about `sqrt(3)` of it plus two
-//! cells of the level that answers, so it is tightest near the monomers, where the walk's free
-//! balls are small.
+//! r0. The finest level (`k = 0`, where the walks near the monomers ask) keeps in each cell
+//! the squared Euclidean distance from the cell to the nearest centre, rounded down to
+//! `EXACT_UNIT_SQ` and capped just below `((CAP - 1) s)^2` (squares need no root to insert,
+//! and are finest near the 8 r0 a monomer's walk needs to jump at `L = 1`): a point of the cell at distance `g` from the cell's nearest
+//! face is at least that distance plus `g` from every centre outside the cell (the segment to
+//! the centre leaves the cell through a face). The coarser levels keep each cell's Chebyshev
+//! distance, in cells, to the nearest cell that holds a centre, capped at `CAP`: a point whose
+//! cell has distance `D >= 1` is at least `(D - 1) s + g` from every centre (`s` the cell
+//! edge), since every occupied cell lies `D` or more cells away along some axis. The levels
+//! are read from the finest one that can beat the distance to the points' bounding box up to
+//! the first that is below its cap, and the largest bound is kept. It never exceeds the true
+//! distance. Within the finest level's reach it is within the cell's diagonal (`2 sqrt(3)`
+//! r0) of it, about 1 r0 on average; farther out within about `sqrt(3)` of it plus two cells
+//! of the level that answers.
 //!
-//! Insertion marks the point's cell at each level, stopping at the first level where the cell
-//! was already occupied (its parents are then too), and lowers the distances of the `9^3`
-//! cells about each newly occupied cell: O(1) amortised per monomer. Cells are kept in blocks
-//! of `8^3` (one byte each), hashed by their integer coordinates, so memory follows the
-//! volume within `CAP` cells of the monomers at each scale, not the bounding box.
+//! Insertion lowers the `9^3` cells of the finest level about the point's cell, then marks
+//! the point's cell at each coarser level, stopping at the first level where the cell was
+//! already occupied (its parents are then too), and lowers the Chebyshev distances of the
+//! `9^3` cells about each newly occupied cell: O(1) per monomer. Cells are kept in blocks of
+//! `8^3` (one byte each), hashed by their integer coordinates, so memory follows the volume
+//! within `CAP` cells of the monomers at each scale, not the bounding box.
 
 use crate::math::{floor_to_i64, Point, Real};
 use rustc_hash::FxHashMap;
@@ -29,6 +35,16 @@ pub const FINEST_CELL: Real = 2.0;
 const LEVELS: usize = 24;
 /// Largest stored Chebyshev distance, in cells (must stay below the block edge).
 const CAP: u8 = 5;
+/// Unit (r0^2) of the squared distances of the finest level: they are rounded down to it.
+const EXACT_UNIT_SQ: Real = 0.25;
+/// Cap of the finest level, in `EXACT_UNIT_SQ` (7.98 r0): a cell more than `CAP - 1` cells
+/// away (along some axis) from a centre's cell is at least `(CAP - 1) FINEST_CELL` = 8 r0
+/// from it, so cells outside the `9^3` about every centre may hold the cap.
+const EXACT_CAP: u8 = u8::MAX;
+const _: () = assert!(
+    EXACT_CAP as Real * EXACT_UNIT_SQ
+        <= ((CAP - 1) as Real * FINEST_CELL) * ((CAP - 1) as Real * FINEST_CELL)
+);
 /// log2 of the cells along a block edge.
 const BLOCK_SHIFT: u32 = 3;
 /// Cells along a block edge.
@@ -39,11 +55,14 @@ const _: () = assert!((CAP as i64) < BLOCK_CELLS);
 
 type Key = [i64; 3];
 
-/// One level: blocks of capped Chebyshev distances, found through a hash of their coordinates.
-#[derive(Clone, Debug, Default)]
+/// One level: blocks of capped distances (the finest level's squared ones in `EXACT_UNIT_SQ`,
+/// the others' Chebyshev ones in cells), found through a hash of their coordinates.
+#[derive(Clone, Debug)]
 struct Level {
     index: FxHashMap<Key, u32>,
     blocks: Vec<[u8; BLOCK_LEN]>,
+    /// The distance of a cell no centre lowered.
+    cap: u8,
 }
 
 /// Storage index of a block that is not stored.
@@ -67,18 +86,26 @@ impl Default for BoundCache {
 }
 
 impl Level {
+    fn new(cap: u8) -> Self {
+        Self {
+            index: FxHashMap::default(),
+            blocks: Vec::new(),
+            cap,
+        }
+    }
+
     /// The storage index of a block, or `ABSENT`.
     #[inline]
     fn find(&self, block: Key) -> u32 {
         self.index.get(&block).copied().unwrap_or(ABSENT)
     }
 
-    /// The distance of a cell (`CAP` where no block is stored).
+    /// The distance of a cell (the cap where no block is stored).
     #[inline]
     fn distance(&self, cell: Key) -> u8 {
         let (block, i) = split(cell);
         match self.find(block) {
-            ABSENT => CAP,
+            ABSENT => self.cap,
             b => self.blocks[b as usize][i],
         }
     }
@@ -91,7 +118,7 @@ impl Level {
             *slot = (block, self.find(block));
         }
         match slot.1 {
-            ABSENT => CAP,
+            ABSENT => self.cap,
             b => self.blocks[b as usize][i],
         }
     }
@@ -100,7 +127,7 @@ impl Level {
         let next = self.blocks.len() as u32;
         let b = *self.index.entry(block).or_insert(next);
         if b == next {
-            self.blocks.push([CAP; BLOCK_LEN]);
+            self.blocks.push([self.cap; BLOCK_LEN]);
         }
         &mut self.blocks[b as usize]
     }
@@ -152,6 +179,59 @@ impl Level {
             }
         }
         false
+    }
+    /// Lowers the finest level's cells about `cell`, which holds `p`, to their squared
+    /// distance to `p` (module docs). Cells `CAP` or more away along some axis keep the cap, so only the
+    /// `9^3` nearer ones are visited.
+    fn lower_exact(&mut self, cell: Key, p: Point) {
+        let reach = CAP as i64 - 1;
+        let low = cell.map(|c| (c - reach) >> BLOCK_SHIFT);
+        let high = cell.map(|c| (c + reach) >> BLOCK_SHIFT);
+        let coordinates = p.to_array();
+        // The squared gap, along `axis`, between `p` and the cells `i` (infinite beyond the
+        // reach: such cells lower nothing).
+        let gap_sq = |axis: usize, i: i64| {
+            if (i - cell[axis]).abs() > reach {
+                return Real::INFINITY;
+            }
+            let low = i as Real * FINEST_CELL;
+            let gap = (low - coordinates[axis])
+                .max(coordinates[axis] - (low + FINEST_CELL))
+                .max(0.0);
+            gap * gap
+        };
+        for bz in low[2]..=high[2] {
+            for by in low[1]..=high[1] {
+                for bx in low[0]..=high[0] {
+                    let origin = [bx, by, bz].map(|b| b << BLOCK_SHIFT);
+                    let range = |axis: usize| {
+                        let lo = (cell[axis] - reach).max(origin[axis]);
+                        let hi = (cell[axis] + reach).min(origin[axis] + BLOCK_CELLS - 1);
+                        lo..=hi
+                    };
+                    let (ys, zs) = (range(1), range(2));
+                    let across: [Real; BLOCK_CELLS as usize] =
+                        std::array::from_fn(|i| gap_sq(0, origin[0] + i as i64));
+                    let cap = self.cap;
+                    let block = self.block_mut([bx, by, bz]);
+                    for z in zs {
+                        let gz = gap_sq(2, z);
+                        for y in ys.clone() {
+                            let gyz = gz + gap_sq(1, y);
+                            let row = (((z - origin[2]) << (2 * BLOCK_SHIFT))
+                                | ((y - origin[1]) << BLOCK_SHIFT))
+                                as usize;
+                            let lane = &mut block[row..row + BLOCK_CELLS as usize];
+                            for (slot, gx) in lane.iter_mut().zip(across) {
+                                // Rounded down; `as` saturates (the infinite gaps give 255).
+                                let units = ((gx + gyz) * (1.0 / EXACT_UNIT_SQ)) as u8;
+                                *slot = (*slot).min(units.min(cap));
+                            }
+                        }
+                    }
+                }
+            }
+        }
     }
 }
 
@@ -219,7 +299,9 @@ impl DistanceBound {
     /// An empty set.
     pub fn new() -> Self {
         Self {
-            levels: (0..LEVELS).map(|_| Level::default()).collect(),
+            levels: (0..LEVELS)
+                .map(|k| Level::new(if k == 0 { EXACT_CAP } else { CAP }))
+                .collect(),
             finest: 0,
             lower: Point::splat(Real::INFINITY),
             upper: Point::splat(Real::NEG_INFINITY),
@@ -263,7 +345,9 @@ impl DistanceBound {
         self.upper = self.upper.max(p);
         for (k, level) in self.levels.iter_mut().enumerate().skip(self.finest) {
             let Some(cell) = cell_of(p, k) else { return };
-            if level.occupy(cell) {
+            if k == 0 {
+                level.lower_exact(cell, p);
+            } else if level.occupy(cell) {
                 return;
             }
         }
@@ -310,25 +394,43 @@ impl DistanceBound {
         // is not capped (coarser levels rarely bound more, and any level is a valid bound).
         for k in self.finest..LEVELS {
             let s = cell_size(k);
-            if Real::from(CAP) * s <= best {
+            // The largest bound the level can give (a point is at most `s / 2` from a face).
+            let most = if k == 0 {
+                (Real::from(EXACT_CAP) * EXACT_UNIT_SQ).sqrt() + s
+            } else {
+                Real::from(CAP) * s
+            };
+            if most <= best {
                 continue;
             }
             let Some(cell) = cell_of(p, k) else { break };
+            let level = &self.levels[k];
             let d = match cache.blocks.get_mut(k) {
-                Some(slot) => self.levels[k].distance_cached(cell, slot),
-                None => self.levels[k].distance(cell),
+                Some(slot) => level.distance_cached(cell, slot),
+                None => level.distance(cell),
             };
-            // A point inserted `d` cells or more away (Chebyshev) leaves this cell's `d`.
-            reach = reach.max(Real::from(d) * s);
-            if d > 0 {
-                let mut gap = s;
-                for (axis, x) in p.to_array().into_iter().enumerate() {
-                    let low = cell[axis] as Real * s;
-                    gap = gap.min(x - low).min(low + s - x);
-                }
-                best = best.max((Real::from(d - 1) * s + gap.max(0.0)) * SHRINK);
+            let mut gap = s;
+            for (axis, x) in p.to_array().into_iter().enumerate() {
+                let low = cell[axis] as Real * s;
+                gap = gap.min(x - low).min(low + s - x);
             }
-            if d < CAP {
+            let gap = gap.max(0.0);
+            if k == 0 {
+                // A centre whose rounded square is below `d` units lies within `distance` of
+                // the cell, so within `distance + s` of the point along every axis.
+                let distance = (Real::from(d) * EXACT_UNIT_SQ).sqrt();
+                reach = reach.max(distance + s);
+                if d > 0 {
+                    best = best.max((distance + gap) * SHRINK);
+                }
+            } else {
+                // A point inserted `d` cells or more away (Chebyshev) leaves this cell's `d`.
+                reach = reach.max(Real::from(d) * s);
+                if d > 0 {
+                    best = best.max((Real::from(d - 1) * s + gap) * SHRINK);
+                }
+            }
+            if d < level.cap {
                 break;
             }
         }

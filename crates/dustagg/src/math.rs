@@ -36,6 +36,23 @@ pub fn random_unit_vector<R: Rng + ?Sized>(rng: &mut R) -> Vector {
     Vector::new(s * azimuth.cos(), s * azimuth.sin(), z)
 }
 
+/// A direction drawn uniformly on the unit sphere by Marsaglia's rejection method (1972, Ann.
+/// Math. Stat. 43, 645): `(u, v)` uniform in the unit disk, `s = u^2 + v^2`, gives
+/// `(2 u sqrt(1 - s), 2 v sqrt(1 - s), 1 - 2 s)`. No trigonometric call (a third of the cost
+/// of a Brownian step's direction with [`random_unit_vector`]), at 2.55 uniforms on average;
+/// the Brownian walks draw their steps and jumps with it.
+pub fn random_unit_vector_by_rejection<R: Rng + ?Sized>(rng: &mut R) -> Vector {
+    loop {
+        let u = 2.0 * rng.random::<Real>() - 1.0;
+        let v = 2.0 * rng.random::<Real>() - 1.0;
+        let s = u * u + v * v;
+        if s < 1.0 {
+            let f = 2.0 * (1.0 - s).sqrt();
+            return Vector::new(u * f, v * f, 1.0 - 2.0 * s);
+        }
+    }
+}
+
 /// A rotation drawn uniformly from SO(3) (Haar measure), by Shoemake's method of three uniforms
 /// (Graphics Gems III, 1992).
 pub fn random_rotation<R: Rng + ?Sized>(rng: &mut R) -> Rotation {
@@ -106,20 +123,39 @@ mod tests {
     #[test]
     fn random_directions_are_isotropic() {
         // Mean of each component of a uniform unit vector is 0 with standard deviation
-        // sqrt(1/3)/sqrt(n); mean of z^2 is 1/3 with standard deviation sqrt(4/45)/sqrt(n).
+        // sqrt(1/3)/sqrt(n); mean of each squared component is 1/3 with standard deviation
+        // sqrt(4/45)/sqrt(n); the cap x > 1/2 holds a quarter of the directions (Archimedes).
         let n = 200_000;
-        let mut rng = Xoshiro256PlusPlus::seed_from_u64(2);
-        let (mut sum, mut sum_z2) = (Vector::ZERO, 0.0);
-        for _ in 0..n {
-            let d = random_unit_vector(&mut rng);
-            sum += d;
-            sum_z2 += d.z * d.z;
+        let samplers: [fn(&mut Xoshiro256PlusPlus) -> Vector; 2] =
+            [random_unit_vector, random_unit_vector_by_rejection];
+        for (k, sample) in samplers.iter().enumerate() {
+            let mut rng = Xoshiro256PlusPlus::seed_from_u64(2);
+            let (mut sum, mut sum_sq, mut cap) = (Vector::ZERO, Vector::ZERO, 0usize);
+            for _ in 0..n {
+                let d = sample(&mut rng);
+                assert!((d.length() - 1.0).abs() < 1e-15, "sampler {k}: {d}");
+                sum += d;
+                sum_sq += d * d;
+                cap += usize::from(d.x > 0.5);
+            }
+            let mean = sum / n as f64;
+            let sigma = (1.0 / 3.0_f64).sqrt() / (n as f64).sqrt();
+            assert!(
+                mean.abs().max_element() < 5.0 * sigma,
+                "sampler {k}: mean {mean}"
+            );
+            let sigma_sq = (4.0 / 45.0_f64).sqrt() / (n as f64).sqrt();
+            let squares = sum_sq / n as f64 - Vector::splat(1.0 / 3.0);
+            assert!(
+                squares.abs().max_element() < 5.0 * sigma_sq,
+                "sampler {k}: {squares}"
+            );
+            let sigma_cap = (0.25_f64 * 0.75 / n as f64).sqrt();
+            assert!(
+                (cap as f64 / n as f64 - 0.25).abs() < 5.0 * sigma_cap,
+                "sampler {k}"
+            );
         }
-        let mean = sum / n as f64;
-        let sigma = (1.0 / 3.0_f64).sqrt() / (n as f64).sqrt();
-        assert!(mean.abs().max_element() < 5.0 * sigma, "mean {mean}");
-        let sigma_z2 = (4.0 / 45.0_f64).sqrt() / (n as f64).sqrt();
-        assert!((sum_z2 / n as f64 - 1.0 / 3.0).abs() < 5.0 * sigma_z2);
     }
 
     #[test]

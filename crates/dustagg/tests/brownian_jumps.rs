@@ -3,7 +3,9 @@
 //! (`distance_bound::DistanceBound`) against a brute-force twin.
 //!
 //! - The bound never exceeds the true distance to the nearest point, and is within a small
-//!   factor of it, on random, clustered and random-walk point sets.
+//!   factor of it, on random, clustered and random-walk point sets; within 8 r0 of the points
+//!   (where the finest level answers) it is short of the distance by less than the diagonal of
+//!   a 2 r0 cell.
 //! - With jumps, aggregates are exact hit-and-stick aggregates in every mode (PCA, CCA,
 //!   hierarchical, with and without rotation), jumps are made where the walk is short against
 //!   the target, the thread count changes no byte, and a resumed run equals an uninterrupted
@@ -116,6 +118,41 @@ fn distance_bound_is_a_lower_bound_and_reasonably_tight() {
                 );
             }
         }
+    }
+}
+
+/// Near the points the finest level answers: it keeps each cell's squared distance to the
+/// nearest point, rounded down to 1/4 r0^2, so at true distance `d < 8` the bound is at least
+/// `sqrt((d - 2 sqrt 3)^2 - 1/4)` (the cell's distance is at least `d` less the cell's
+/// diagonal). A bound from cell counts alone (the coarser levels' Chebyshev distances) falls
+/// below that along the diagonals.
+#[test]
+fn distance_bound_is_within_a_cell_diagonal_near_the_points() {
+    let mut rng = event_stream(5, StreamKind::Analysis, 2);
+    let diagonal = 2.0 * 3f64.sqrt();
+    for (s, points) in [random_ball(400, 40.0, 6), random_walk(3000, 7)]
+        .iter()
+        .enumerate()
+    {
+        let bound = DistanceBound::from_points(points);
+        let mut shortfalls = Vec::new();
+        while shortfalls.len() < 4000 {
+            let q = query_near(&mut rng, points, 12.0);
+            let d = brute_force_distance(points, q);
+            if !(0.0..8.0).contains(&d) {
+                continue;
+            }
+            let b = bound.lower_bound(q);
+            let least = ((d - diagonal).max(0.0).powi(2) - 0.25).max(0.0).sqrt();
+            assert!(b <= d, "set {s}: bound {b} above distance {d} at {q}");
+            assert!(
+                b >= least * (1.0 - 1e-9),
+                "set {s}: bound {b} at distance {d} (at least {least}) at {q}"
+            );
+            shortfalls.push(d - b);
+        }
+        let (mean, error) = mean_and_error(&shortfalls);
+        eprintln!("set {s}: distance - bound within 8 r0: {mean:.3} +- {error:.3} r0");
     }
 }
 

@@ -347,7 +347,10 @@ fn next_step(
         relaunched(rng);
         launch_from(rng, center, *walker, walk)
     } else {
-        (random_unit_vector(rng), walk.mean_free_path)
+        (
+            crate::math::random_unit_vector_by_rejection(rng),
+            walk.mean_free_path,
+        )
     }
 }
 
@@ -485,7 +488,8 @@ pub(crate) fn arrive_spinning(
                 // The lab and target frames coincide at the start of the jump; both bodies
                 // turn over its mean exit time, and the walker is carried into the target's
                 // frame at its end.
-                let landed = walker - center + random_unit_vector(rng) * rho;
+                let landed =
+                    walker - center + crate::math::random_unit_vector_by_rejection(rng) * rho;
                 let turn = super::jumps::jump_rotation(rng, &ThermalBody::of(&body), reduced, rho);
                 let frame = if target.spins {
                     super::jumps::jump_rotation(rng, &target.body, reduced, rho).inverse()
