@@ -7,7 +7,7 @@
 //! # The walk
 //!
 //! The walker is the projectile's centre of mass; without rotation the projectile keeps one
-//! random orientation (`arrive_spinning` turns both bodies). Every step is a rigid
+//! random orientation until it is replaced (below; `arrive_spinning` turns both bodies). Every step is a rigid
 //! cast of length `L` against the fixed target ([`sphere_cast`] per member against the target's
 //! [`SpatialGrid`]), so the contact geometry is exactly that of ballistic growth: the first
 //! contact sticks, at distance 2 within rounding, and nothing ever overlaps. A step whose swept
@@ -37,7 +37,10 @@
 //!
 //! - it ever reaches the sphere with probability `R / r` (the exterior harmonic function that
 //!   is 1 on the sphere and 0 at infinity); otherwise it escapes, and is replaced by a fresh
-//!   walker from infinity, which by the above starts uniformly on the sphere;
+//!   walker from infinity, which by the above starts uniformly on the sphere, in a fresh
+//!   random orientation: projectiles of every orientation arrive, each orientation at the
+//!   rate it hits, as in the ballistic trials (a new orientation per trial). Keeping one
+//!   orientation until a hit would weight every orientation alike;
 //! - given that it does, it hits the sphere at `y` with the exterior Poisson kernel, density
 //!   `(r^2 - R^2) / (4 pi R |x - y|^3)` with respect to area. With `s = |x - y|` (from `r - R`
 //!   to `r + R`), the area element is `2 pi R s ds / r`, so `1/s` is uniform between
@@ -221,84 +224,97 @@ pub(crate) fn arrive_traced(
     rng: &mut EventRng,
     footprint: &mut impl Footprint,
 ) -> BrownianArrival {
-    // A walk with a cover holds the members only in the cover.
-    let (body, cover) = match bound {
-        TargetBound::Members(target) if walk.jumps => {
-            let cover = ProjectileCover::new(oriented(projectile, rng));
-            (Vec::new(), Some((cover, target)))
-        }
-        _ => (oriented(projectile, rng), None),
-    };
     let margin = NEAR_MARGIN_STEPS * walk.mean_free_path;
     let step_reach = CONTACT_DISTANCE + walk.mean_free_path + REACH_SLACK;
-    let mut near = cover
-        .as_ref()
-        .map(|(cover, target)| NearMembers::new(cover, target, step_reach, margin));
     let reach = radius + projectile.radius + CONTACT_DISTANCE;
+    let mut members = oriented(projectile, rng);
     let (spheres, mut walker, (mut direction, mut length)) = start(rng, center, reach, walk);
-    let free = FreeSpace {
-        bound: match bound {
-            TargetBound::None => None,
-            TargetBound::Center(b) | TargetBound::Members(b) => Some(b),
-        },
-        cover: cover.as_ref().map(|(cover, _)| cover),
-        center,
-        radius,
-        contact: projectile.radius + CONTACT_DISTANCE,
-        step: walk.mean_free_path,
-    };
-    let mut last = LastQuery::none();
     let (mut steps, mut jumps) = (0u64, 0u64);
+    // One pass per projectile from infinity: a walker that escapes is replaced by a fresh
+    // projectile, with a fresh orientation (module docs).
     loop {
-        steps += 1;
-        // The whole body stays within `projectile.radius` of the walker: a step that ends
-        // and starts far enough cannot touch (distance to the segment >= |d| - length).
-        let distance = (walker - center).length();
-        // With jumps, the last distance bound also shows steps that cannot touch.
-        let clear = walk.jumps && last.free_at(walker) - free.contact > length + REACH_SLACK;
-        let hit = if distance - length > reach + REACH_SLACK {
-            None
-        } else {
-            // A step the bound clears reads the target too: with a smaller bound it is cast.
-            footprint.cast(walker, direction, length);
-            if clear {
+        // A walk with a cover holds the members only in the cover.
+        let (body, cover) = match bound {
+            TargetBound::Members(target) if walk.jumps => {
+                let cover = ProjectileCover::new(std::mem::take(&mut members));
+                (Vec::new(), Some((cover, target)))
+            }
+            _ => (std::mem::take(&mut members), None),
+        };
+        let mut near = cover
+            .as_ref()
+            .map(|(cover, target)| NearMembers::new(cover, target, step_reach, margin));
+        let free = FreeSpace {
+            bound: match bound {
+                TargetBound::None => None,
+                TargetBound::Center(b) | TargetBound::Members(b) => Some(b),
+            },
+            cover: cover.as_ref().map(|(cover, _)| cover),
+            center,
+            radius,
+            contact: projectile.radius + CONTACT_DISTANCE,
+            step: walk.mean_free_path,
+        };
+        let mut last = LastQuery::none();
+        loop {
+            steps += 1;
+            // The whole body stays within `projectile.radius` of the walker: a step that ends
+            // and starts far enough cannot touch (distance to the segment >= |d| - length).
+            let distance = (walker - center).length();
+            // With jumps, the last distance bound also shows steps that cannot touch.
+            let clear = walk.jumps && last.free_at(walker) - free.contact > length + REACH_SLACK;
+            let hit = if distance - length > reach + REACH_SLACK {
                 None
             } else {
-                let members = match near.as_mut() {
-                    Some(near) => {
-                        debug_assert!(CONTACT_DISTANCE + length <= near.step_reach());
-                        near.at(walker)
-                    }
-                    None => &body,
+                // A step the bound clears reads the target too: with a smaller bound it is cast.
+                footprint.cast(walker, direction, length);
+                if clear {
+                    None
+                } else {
+                    let members = match near.as_mut() {
+                        Some(near) => {
+                            debug_assert!(CONTACT_DISTANCE + length <= near.step_reach());
+                            near.at(walker)
+                        }
+                        None => &body,
+                    };
+                    cast_body(
+                        grid,
+                        members,
+                        walker,
+                        direction,
+                        length,
+                        center,
+                        radius + 2.0,
+                    )
+                }
+            };
+            if let Some(t) = hit {
+                walker += direction * t;
+                let members = match &cover {
+                    Some((cover, _)) => cover.placed(walker),
+                    None => body.iter().map(|q| walker + *q).collect(),
                 };
-                cast_body(
-                    grid,
+                return BrownianArrival {
                     members,
-                    walker,
-                    direction,
-                    length,
-                    center,
-                    radius + 2.0,
-                )
+                    steps,
+                    jumps,
+                };
             }
-        };
-        if let Some(t) = hit {
-            walker += direction * t;
-            let members = match &cover {
-                Some((cover, _)) => cover.placed(walker),
-                None => body.iter().map(|q| walker + *q).collect(),
-            };
-            return BrownianArrival {
-                members,
-                steps,
-                jumps,
-            };
+            walker += direction * length;
+            if walk.jumps {
+                jumps += free.jump(rng, &mut walker, spheres.1, &mut last, footprint);
+            }
+            let mut replaced = false;
+            (direction, length) = next_step(rng, center, spheres, &mut walker, walk, |_, fresh| {
+                replaced = fresh
+            });
+            // A lone monomer has no orientation to draw.
+            if replaced && projectile.members.len() > 1 {
+                break;
+            }
         }
-        walker += direction * length;
-        if walk.jumps {
-            jumps += free.jump(rng, &mut walker, spheres.1, &mut last, footprint);
-        }
-        (direction, length) = next_step(rng, center, spheres, &mut walker, walk, |_| {});
+        members = oriented(projectile, rng);
     }
 }
 
@@ -331,20 +347,20 @@ fn start(
 /// The next step of a walker that ended a step at `walker` without contact. Beyond the outer
 /// sphere (`spheres = (launch, outer)` radii about `center`) it is returned to the launch
 /// sphere without bias, or replaced by a fresh walker, and relaunched; otherwise it turns to a
-/// uniformly random direction. `relaunched` runs between the return and the new launch.
-/// Returns the direction and the step length.
+/// uniformly random direction. `relaunched` runs between the return and the new launch, told
+/// whether the walker was replaced. Returns the direction and the step length.
 fn next_step(
     rng: &mut EventRng,
     center: Point,
     (launch, outer): (Real, Real),
     walker: &mut Point,
     walk: &BrownianWalk,
-    mut relaunched: impl FnMut(&mut EventRng),
+    mut relaunched: impl FnMut(&mut EventRng, bool),
 ) -> (Vector, Real) {
     if (*walker - center).length_squared() > outer * outer {
-        *walker = return_point(rng, center, launch, *walker)
-            .unwrap_or_else(|| center + random_unit_vector(rng) * launch);
-        relaunched(rng);
+        let returned = return_point(rng, center, launch, *walker);
+        *walker = returned.unwrap_or_else(|| center + random_unit_vector(rng) * launch);
+        relaunched(rng, returned.is_none());
         launch_from(rng, center, *walker, walk)
     } else {
         (
@@ -504,7 +520,7 @@ pub(crate) fn arrive_spinning(
                 }
             }
         }
-        (direction, length) = next_step(rng, center, spheres, &mut walker, walk, |rng| {
+        (direction, length) = next_step(rng, center, spheres, &mut walker, walk, |rng, _| {
             body = oriented(projectile, rng)
         });
     }
