@@ -40,6 +40,7 @@ const EXACT_UNIT_SQ: Real = 0.25;
 /// Cap of the finest level, in `EXACT_UNIT_SQ` (7.98 r0): a cell more than `CAP - 1` cells
 /// away (along some axis) from a centre's cell is at least `(CAP - 1) FINEST_CELL` = 8 r0
 /// from it, so cells outside the `9^3` about every centre may hold the cap.
+/// (The cap is `u8::MAX`, where the saturating sums of `Level::lower_exact` stop.)
 const EXACT_CAP: u8 = u8::MAX;
 const _: () = assert!(
     EXACT_CAP as Real * EXACT_UNIT_SQ
@@ -180,25 +181,30 @@ impl Level {
         }
         false
     }
+
     /// Lowers the finest level's cells about `cell`, which holds `p`, to their squared
-    /// distance to `p` (module docs). Cells `CAP` or more away along some axis keep the cap, so only the
-    /// `9^3` nearer ones are visited.
+    /// distance to `p` (module docs). Cells `CAP` or more away along some axis keep the cap,
+    /// so only the `9^3` nearer ones are visited. Each axis's squared gap is rounded down to
+    /// units on its own and the three are added with saturation at the cap: the sum is at most
+    /// the rounded-down total (two units, 0.03 r0 at 8 r0, below it at worst), and a block
+    /// row is lowered as one 8-byte lane.
     fn lower_exact(&mut self, cell: Key, p: Point) {
         let reach = CAP as i64 - 1;
         let low = cell.map(|c| (c - reach) >> BLOCK_SHIFT);
         let high = cell.map(|c| (c + reach) >> BLOCK_SHIFT);
         let coordinates = p.to_array();
-        // The squared gap, along `axis`, between `p` and the cells `i` (infinite beyond the
-        // reach: such cells lower nothing).
-        let gap_sq = |axis: usize, i: i64| {
+        // The squared gap, in units, along `axis` between `p` and the cells `i` (the cap
+        // beyond the reach: such cells lower nothing).
+        let gap_units = |axis: usize, i: i64| -> u8 {
             if (i - cell[axis]).abs() > reach {
-                return Real::INFINITY;
+                return EXACT_CAP;
             }
             let low = i as Real * FINEST_CELL;
             let gap = (low - coordinates[axis])
                 .max(coordinates[axis] - (low + FINEST_CELL))
                 .max(0.0);
-            gap * gap
+            // Rounded down; `as` saturates at 255, the cap.
+            (gap * gap * (1.0 / EXACT_UNIT_SQ)) as u8
         };
         for bz in low[2]..=high[2] {
             for by in low[1]..=high[1] {
@@ -210,22 +216,19 @@ impl Level {
                         lo..=hi
                     };
                     let (ys, zs) = (range(1), range(2));
-                    let across: [Real; BLOCK_CELLS as usize] =
-                        std::array::from_fn(|i| gap_sq(0, origin[0] + i as i64));
-                    let cap = self.cap;
+                    let across: [u8; BLOCK_CELLS as usize] =
+                        std::array::from_fn(|i| gap_units(0, origin[0] + i as i64));
                     let block = self.block_mut([bx, by, bz]);
                     for z in zs {
-                        let gz = gap_sq(2, z);
+                        let gz = gap_units(2, z);
                         for y in ys.clone() {
-                            let gyz = gz + gap_sq(1, y);
+                            let gyz = gz.saturating_add(gap_units(1, y));
                             let row = (((z - origin[2]) << (2 * BLOCK_SHIFT))
                                 | ((y - origin[1]) << BLOCK_SHIFT))
                                 as usize;
                             let lane = &mut block[row..row + BLOCK_CELLS as usize];
                             for (slot, gx) in lane.iter_mut().zip(across) {
-                                // Rounded down; `as` saturates (the infinite gaps give 255).
-                                let units = ((gx + gyz) * (1.0 / EXACT_UNIT_SQ)) as u8;
-                                *slot = (*slot).min(units.min(cap));
+                                *slot = (*slot).min(gx.saturating_add(gyz));
                             }
                         }
                     }
@@ -236,9 +239,11 @@ impl Level {
 }
 
 /// A bound read at a point, with what later insertions could change it: inserting a point `c`
-/// with `|c - p|_inf >= reach` leaves every cell distance the query read (a cell's distance
-/// `d` only drops for a point fewer than `d` cells away along every axis, and `d s` apart
-/// along one axis puts the cells `d` apart), and inserting a point inside the bounding box
+/// with `|c - p|_inf >= reach` leaves every cell distance the query read (a coarse cell's
+/// distance `d` only drops for a point fewer than `d` cells away along every axis, and `d s`
+/// apart along one axis puts the cells `d` apart; a finest cell's distance `r` only drops for
+/// a point within `r` of the cell, so within `r + s` of `p`), and inserting a point inside the
+/// bounding box
 /// leaves the box; if `outside` is false the point lies in the box, whose distance (zero)
 /// no insertion changes. Both together leave `value` bit for bit (the speculative Brownian
 /// walks of `growth::speculation`).
