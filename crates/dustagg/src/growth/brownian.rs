@@ -227,19 +227,21 @@ pub(crate) fn arrive_traced(
     let margin = NEAR_MARGIN_STEPS * walk.mean_free_path;
     let step_reach = CONTACT_DISTANCE + walk.mean_free_path + REACH_SLACK;
     let reach = radius + projectile.radius + CONTACT_DISTANCE;
-    let mut members = oriented(projectile, rng);
+    let mut first = Some(oriented(projectile, rng));
     let (spheres, mut walker, (mut direction, mut length)) = start(rng, center, reach, walk);
     let (mut steps, mut jumps) = (0u64, 0u64);
     // One pass per projectile from infinity: a walker that escapes is replaced by a fresh
     // projectile, with a fresh orientation (module docs).
     loop {
+        // Drawn once the last pass's members are dropped (one copy of them at a time).
+        let members = first.take().unwrap_or_else(|| oriented(projectile, rng));
         // A walk with a cover holds the members only in the cover.
         let (body, cover) = match bound {
             TargetBound::Members(target) if walk.jumps => {
-                let cover = ProjectileCover::new(std::mem::take(&mut members));
+                let cover = ProjectileCover::new(members);
                 (Vec::new(), Some((cover, target)))
             }
-            _ => (std::mem::take(&mut members), None),
+            _ => (members, None),
         };
         let mut near = cover
             .as_ref()
@@ -314,7 +316,6 @@ pub(crate) fn arrive_traced(
                 break;
             }
         }
-        members = oriented(projectile, rng);
     }
 }
 
