@@ -138,63 +138,27 @@ impl Level {
         if self.distance(cell) == 0 {
             return true;
         }
-        // Cells `CAP` away keep `CAP` (no stored distance exceeds it), so only the `9^3`
-        // nearer ones are lowered, and blocks holding none of them are not created.
+        // A cell's Chebyshev distance to `cell`: the largest of the axes' distances.
         let reach = CAP as i64 - 1;
-        let low = cell.map(|c| (c - reach) >> BLOCK_SHIFT);
-        let high = cell.map(|c| (c + reach) >> BLOCK_SHIFT);
-        for bz in low[2]..=high[2] {
-            for by in low[1]..=high[1] {
-                for bx in low[0]..=high[0] {
-                    let origin = [bx, by, bz].map(|b| b << BLOCK_SHIFT);
-                    let range = |axis: usize| {
-                        let lo = (cell[axis] - reach).max(origin[axis]);
-                        let hi = (cell[axis] + reach).min(origin[axis] + BLOCK_CELLS - 1);
-                        lo..=hi
-                    };
-                    let (ys, zs) = (range(1), range(2));
-                    // The x distance of each cell of a block row, `u8::MAX` beyond the reach
-                    // (it lowers nothing), so that a row is lowered as one 8-byte lane.
-                    let across: [u8; BLOCK_CELLS as usize] = std::array::from_fn(|i| {
-                        let dx = (origin[0] + i as i64 - cell[0]).abs();
-                        if dx <= reach {
-                            dx as u8
-                        } else {
-                            u8::MAX
-                        }
-                    });
-                    let block = self.block_mut([bx, by, bz]);
-                    for z in zs {
-                        for y in ys.clone() {
-                            let dyz = (z - cell[2]).abs().max((y - cell[1]).abs()) as u8;
-                            let row = (((z - origin[2]) << (2 * BLOCK_SHIFT))
-                                | ((y - origin[1]) << BLOCK_SHIFT))
-                                as usize;
-                            let lane = &mut block[row..row + BLOCK_CELLS as usize];
-                            for (slot, dx) in lane.iter_mut().zip(across) {
-                                *slot = (*slot).min(dx.max(dyz));
-                            }
-                        }
-                    }
-                }
+        let along = |axis: usize, i: i64| {
+            let d = (i - cell[axis]).abs();
+            if d <= reach {
+                d as u8
+            } else {
+                u8::MAX
             }
-        }
+        };
+        self.lower_about(cell, along, u8::max);
         false
     }
 
     /// Lowers the finest level's cells about `cell`, which holds `p`, to their squared
-    /// distance to `p` (module docs). Cells `CAP` or more away along some axis keep the cap,
-    /// so only the `9^3` nearer ones are visited. Each axis's squared gap is rounded down to
-    /// units on its own and the three are added with saturation at the cap: the sum is at most
-    /// the rounded-down total (two units, 0.03 r0 at 8 r0, below it at worst), and a block
-    /// row is lowered as one 8-byte lane.
+    /// distance to `p` (module docs). Each axis's squared gap is rounded down to units on its
+    /// own and the three are added with saturation at the cap: the sum is at most the
+    /// rounded-down total (two units, 0.03 r0 at 8 r0, below it at worst).
     fn lower_exact(&mut self, cell: Key, p: Point) {
         let reach = CAP as i64 - 1;
-        let low = cell.map(|c| (c - reach) >> BLOCK_SHIFT);
-        let high = cell.map(|c| (c + reach) >> BLOCK_SHIFT);
         let coordinates = p.to_array();
-        // The squared gap, in units, along `axis` between `p` and the cells `i` (the cap
-        // beyond the reach: such cells lower nothing).
         let gap_units = |axis: usize, i: i64| -> u8 {
             if (i - cell[axis]).abs() > reach {
                 return EXACT_CAP;
@@ -206,6 +170,25 @@ impl Level {
             // Rounded down; `as` saturates at 255, the cap.
             (gap * gap * (1.0 / EXACT_UNIT_SQ)) as u8
         };
+        self.lower_about(cell, gap_units, u8::saturating_add);
+    }
+
+    /// Lowers each cell `(x, y, z)` within `CAP - 1` cells of `cell` along every axis to
+    /// `combine(along(0, x), combine(along(2, z), along(1, y)))`. Cells farther away cannot
+    /// be lowered (no stored distance exceeds the cap), so only the `9^3` nearer ones are
+    /// visited, and blocks holding none of them are not created; `along` gives `u8::MAX`
+    /// beyond the reach, which `combine` must keep, so that a block row is lowered as one
+    /// 8-byte lane.
+    #[inline(always)]
+    fn lower_about(
+        &mut self,
+        cell: Key,
+        along: impl Fn(usize, i64) -> u8,
+        combine: impl Fn(u8, u8) -> u8,
+    ) {
+        let reach = CAP as i64 - 1;
+        let low = cell.map(|c| (c - reach) >> BLOCK_SHIFT);
+        let high = cell.map(|c| (c + reach) >> BLOCK_SHIFT);
         for bz in low[2]..=high[2] {
             for by in low[1]..=high[1] {
                 for bx in low[0]..=high[0] {
@@ -217,18 +200,18 @@ impl Level {
                     };
                     let (ys, zs) = (range(1), range(2));
                     let across: [u8; BLOCK_CELLS as usize] =
-                        std::array::from_fn(|i| gap_units(0, origin[0] + i as i64));
+                        std::array::from_fn(|i| along(0, origin[0] + i as i64));
                     let block = self.block_mut([bx, by, bz]);
                     for z in zs {
-                        let gz = gap_units(2, z);
+                        let zv = along(2, z);
                         for y in ys.clone() {
-                            let gyz = gz.saturating_add(gap_units(1, y));
+                            let yz = combine(zv, along(1, y));
                             let row = (((z - origin[2]) << (2 * BLOCK_SHIFT))
                                 | ((y - origin[1]) << BLOCK_SHIFT))
                                 as usize;
                             let lane = &mut block[row..row + BLOCK_CELLS as usize];
-                            for (slot, gx) in lane.iter_mut().zip(across) {
-                                *slot = (*slot).min(gx.saturating_add(gyz));
+                            for (slot, x) in lane.iter_mut().zip(across) {
+                                *slot = (*slot).min(combine(x, yz));
                             }
                         }
                     }
