@@ -7,17 +7,17 @@
 //! r0. The finest level (`k = 0`, where the walks near the monomers ask) keeps in each cell
 //! the squared Euclidean distance from the cell to the nearest centre, rounded down to
 //! `EXACT_UNIT_SQ` and capped just below `((CAP - 1) s)^2` (squares need no root to insert,
-//! and are finest near the 8 r0 a monomer's walk needs to jump at `L = 1`): a point of the cell at distance `g` from the cell's nearest
-//! face is at least that distance plus `g` from every centre outside the cell (the segment to
-//! the centre leaves the cell through a face). The coarser levels keep each cell's Chebyshev
-//! distance, in cells, to the nearest cell that holds a centre, capped at `CAP`: a point whose
-//! cell has distance `D >= 1` is at least `(D - 1) s + g` from every centre (`s` the cell
-//! edge), since every occupied cell lies `D` or more cells away along some axis. The levels
-//! are read from the finest one that can beat the distance to the points' bounding box up to
-//! the first that is below its cap, and the largest bound is kept. It never exceeds the true
-//! distance. Within the finest level's reach it is within the cell's diagonal (`2 sqrt(3)`
-//! r0) of it, about 1 r0 on average; farther out within about `sqrt(3)` of it plus two cells
-//! of the level that answers.
+//! and are finest near the 8 r0 a monomer's walk needs to jump at `L = 1`): a point of the
+//! cell at distance `g` from the cell's nearest face is at least that distance plus `g` from
+//! every centre outside the cell (the segment to the centre leaves the cell through a face).
+//! The coarser levels keep each cell's Chebyshev distance, in cells, to the nearest cell that
+//! holds a centre, capped at `CAP`: a point whose cell has distance `D >= 1` is at least
+//! `(D - 1) s + g` from every centre (`s` the cell edge), since every occupied cell lies `D`
+//! or more cells away along some axis. The levels are read from the finest one that can
+//! beat the distance to the points' bounding box up to the first that is below its cap, and
+//! the largest bound is kept. It never exceeds the true distance. Within the finest level's
+//! reach it is within the cell's diagonal (`2 sqrt(3)` r0) of it, about 1 r0 on average;
+//! farther out within about `sqrt(3)` of it plus two cells of the level that answers.
 //!
 //! Insertion lowers the `9^3` cells of the finest level about the point's cell, then marks
 //! the point's cell at each coarser level, stopping at the first level where the cell was
@@ -35,16 +35,19 @@ pub const FINEST_CELL: Real = 2.0;
 const LEVELS: usize = 24;
 /// Largest stored Chebyshev distance, in cells (must stay below the block edge).
 const CAP: u8 = 5;
+/// Cells along each axis, about an inserted point's cell, whose distance it may lower: cells
+/// `CAP` or more away keep the cap.
+const STENCIL_REACH: i64 = CAP as i64 - 1;
 /// Unit (r0^2) of the squared distances of the finest level: they are rounded down to it.
 const EXACT_UNIT_SQ: Real = 0.25;
-/// Cap of the finest level, in `EXACT_UNIT_SQ` (7.98 r0): a cell more than `CAP - 1` cells
-/// away (along some axis) from a centre's cell is at least `(CAP - 1) FINEST_CELL` = 8 r0
-/// from it, so cells outside the `9^3` about every centre may hold the cap.
+/// Cap of the finest level, in `EXACT_UNIT_SQ` (7.98 r0): a cell more than `STENCIL_REACH`
+/// cells away (along some axis) from a centre's cell is at least `STENCIL_REACH FINEST_CELL`
+/// = 8 r0 from it, so cells outside the `9^3` about every centre may hold the cap.
 /// (The cap is `u8::MAX`, where the saturating sums of `Level::lower_exact` stop.)
 const EXACT_CAP: u8 = u8::MAX;
 const _: () = assert!(
     EXACT_CAP as Real * EXACT_UNIT_SQ
-        <= ((CAP - 1) as Real * FINEST_CELL) * ((CAP - 1) as Real * FINEST_CELL)
+        <= (STENCIL_REACH as Real * FINEST_CELL) * (STENCIL_REACH as Real * FINEST_CELL)
 );
 /// log2 of the cells along a block edge.
 const BLOCK_SHIFT: u32 = 3;
@@ -139,10 +142,9 @@ impl Level {
             return true;
         }
         // A cell's Chebyshev distance to `cell`: the largest of the axes' distances.
-        let reach = CAP as i64 - 1;
         let along = |axis: usize, i: i64| {
             let d = (i - cell[axis]).abs();
-            if d <= reach {
+            if d <= STENCIL_REACH {
                 d as u8
             } else {
                 u8::MAX
@@ -157,10 +159,9 @@ impl Level {
     /// own and the three are added with saturation at the cap: the sum is at most the
     /// rounded-down total (two units, 0.03 r0 at 8 r0, below it at worst).
     fn lower_exact(&mut self, cell: Key, p: Point) {
-        let reach = CAP as i64 - 1;
         let coordinates = p.to_array();
         let gap_units = |axis: usize, i: i64| -> u8 {
-            if (i - cell[axis]).abs() > reach {
+            if (i - cell[axis]).abs() > STENCIL_REACH {
                 return EXACT_CAP;
             }
             let low = i as Real * FINEST_CELL;
@@ -173,7 +174,7 @@ impl Level {
         self.lower_about(cell, gap_units, u8::saturating_add);
     }
 
-    /// Lowers each cell `(x, y, z)` within `CAP - 1` cells of `cell` along every axis to
+    /// Lowers each cell `(x, y, z)` within `STENCIL_REACH` cells of `cell` along every axis to
     /// `combine(along(0, x), combine(along(2, z), along(1, y)))`. Cells farther away cannot
     /// be lowered (no stored distance exceeds the cap), so only the `9^3` nearer ones are
     /// visited, and blocks holding none of them are not created; `along` gives `u8::MAX`
@@ -186,7 +187,7 @@ impl Level {
         along: impl Fn(usize, i64) -> u8,
         combine: impl Fn(u8, u8) -> u8,
     ) {
-        let reach = CAP as i64 - 1;
+        let reach = STENCIL_REACH;
         let low = cell.map(|c| (c - reach) >> BLOCK_SHIFT);
         let high = cell.map(|c| (c + reach) >> BLOCK_SHIFT);
         for bz in low[2]..=high[2] {
@@ -226,10 +227,9 @@ impl Level {
 /// distance `d` only drops for a point fewer than `d` cells away along every axis, and `d s`
 /// apart along one axis puts the cells `d` apart; a finest cell's distance `r` only drops for
 /// a point within `r` of the cell, so within `r + s` of `p`), and inserting a point inside the
-/// bounding box
-/// leaves the box; if `outside` is false the point lies in the box, whose distance (zero)
-/// no insertion changes. Both together leave `value` bit for bit (the speculative Brownian
-/// walks of `growth::speculation`).
+/// bounding box leaves the box; if `outside` is false the point lies in the box, whose
+/// distance (zero) no insertion changes. Both together leave `value` bit for bit (the
+/// speculative Brownian walks of `growth::speculation`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Probe {
     /// The lower bound ([`DistanceBound::lower_bound`]).
@@ -382,7 +382,8 @@ impl DistanceBound {
         // is not capped (coarser levels rarely bound more, and any level is a valid bound).
         for k in self.finest..LEVELS {
             let s = cell_size(k);
-            // The largest bound the level can give (a point is at most `s / 2` from a face).
+            // At least the largest bound the level can give (a point is at most `s / 2` from a
+            // face).
             let most = if k == 0 {
                 (Real::from(EXACT_CAP) * EXACT_UNIT_SQ).sqrt() + s
             } else {
@@ -397,6 +398,8 @@ impl DistanceBound {
                 Some(slot) => level.distance_cached(cell, slot),
                 None => level.distance(cell),
             };
+            // The point's distance to the nearest face of its cell. Computed whatever `d`
+            // is: it then overlaps the load of the cell instead of waiting for it.
             let mut gap = s;
             for (axis, x) in p.to_array().into_iter().enumerate() {
                 let low = cell[axis] as Real * s;

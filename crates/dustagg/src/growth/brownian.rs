@@ -7,11 +7,12 @@
 //! # The walk
 //!
 //! The walker is the projectile's centre of mass; without rotation the projectile keeps one
-//! random orientation until it is replaced (below; `arrive_spinning` turns both bodies). Every step is a rigid
-//! cast of length `L` against the fixed target ([`sphere_cast`] per member against the target's
-//! [`SpatialGrid`]), so the contact geometry is exactly that of ballistic growth: the first
-//! contact sticks, at distance 2 within rounding, and nothing ever overlaps. A step whose swept
-//! ball cannot reach the sphere `R_t + R_p + 2` around the target is taken without a cast.
+//! random orientation until it is replaced (below; `arrive_spinning` turns both bodies).
+//! Every step is a rigid cast of length `L` against the fixed target ([`sphere_cast`] per
+//! member against the target's [`SpatialGrid`]), so the contact geometry is exactly that of
+//! ballistic growth: the first contact sticks, at distance 2 within rounding, and nothing
+//! ever overlaps. A step whose swept ball cannot reach the sphere `R_t + R_p + 2` around the
+//! target is taken without a cast.
 //! Step lengths are fixed at `L` (the paper's "after one stopping length").
 //!
 //! # Launch
@@ -58,7 +59,8 @@ use crate::distance_bound::DistanceBound;
 use crate::grid::SpatialGrid;
 use crate::math::CONTACT_DISTANCE;
 use crate::math::{
-    orthonormal_basis, random_rotation, random_unit_vector, Point, Real, Rotation, Vector,
+    orthonormal_basis, random_rotation, random_unit_vector, random_unit_vector_by_rejection, Point,
+    Real, Rotation, Vector,
 };
 use crate::motion::{RigidMotion, ThermalBody, ThermalEncounter};
 use crate::query::{rotating_cast_until, sphere_cast, RotatingBody, SPIN_CONTACT_TOLERANCE};
@@ -364,10 +366,7 @@ fn next_step(
         relaunched(rng, returned.is_none());
         launch_from(rng, center, *walker, walk)
     } else {
-        (
-            crate::math::random_unit_vector_by_rejection(rng),
-            walk.mean_free_path,
-        )
+        (random_unit_vector_by_rejection(rng), walk.mean_free_path)
     }
 }
 
@@ -505,8 +504,7 @@ pub(crate) fn arrive_spinning(
                 // The lab and target frames coincide at the start of the jump; both bodies
                 // turn over its mean exit time, and the walker is carried into the target's
                 // frame at its end.
-                let landed =
-                    walker - center + crate::math::random_unit_vector_by_rejection(rng) * rho;
+                let landed = walker - center + random_unit_vector_by_rejection(rng) * rho;
                 let turn = super::jumps::jump_rotation(rng, &ThermalBody::of(&body), reduced, rho);
                 let frame = if target.spins {
                     super::jumps::jump_rotation(rng, &target.body, reduced, rho).inverse()

@@ -92,31 +92,29 @@ impl ProjectileCover {
         let mut order: Vec<u32> = (0..members.len() as u32).collect();
         order.sort_by_cached_key(|&i| key(&members[i as usize]));
         let members: Vec<Point> = order.iter().map(|&i| members[i as usize]).collect();
-        let group = |k: usize, balls: &[(Point, Real)]| {
-            let (center, radius) = bounding_ball(balls.iter().copied());
+        // Ball `k` of a level, about the `FAN` members or balls below it.
+        fn group(k: usize, below: impl ExactSizeIterator<Item = (Point, Real)> + Clone) -> Ball {
             let first = (k * FAN) as u32;
+            let end = first + below.len() as u32;
+            let (center, radius) = bounding_ball(below);
             Ball {
                 center,
                 radius,
                 first,
-                end: first + balls.len() as u32,
+                end,
             }
-        };
+        }
         let lowest: Vec<Ball> = members
             .chunks(FAN)
             .enumerate()
-            .map(|(k, chunk)| {
-                let points: Vec<(Point, Real)> = chunk.iter().map(|p| (*p, 0.0)).collect();
-                group(k, &points)
-            })
+            .map(|(k, chunk)| group(k, chunk.iter().map(|p| (*p, 0.0))))
             .collect();
         let mut levels = vec![lowest];
         while let Some(below) = levels.last().filter(|level| level.len() > 1) {
-            let balls: Vec<(Point, Real)> = below.iter().map(|b| (b.center, b.radius)).collect();
-            let level = balls
+            let level = below
                 .chunks(FAN)
                 .enumerate()
-                .map(|(k, chunk)| group(k, chunk))
+                .map(|(k, chunk)| group(k, chunk.iter().map(|b| (b.center, b.radius))))
                 .collect();
             levels.push(level);
         }

@@ -46,7 +46,9 @@
 use super::cover::ProjectileCover;
 use super::footprint::Footprint;
 use crate::distance_bound::{BoundCache, DistanceBound, Probe};
-use crate::math::{random_rotation, Point, Real, Rotation, CONTACT_DISTANCE};
+use crate::math::{
+    random_rotation, random_unit_vector_by_rejection, Point, Real, Rotation, CONTACT_DISTANCE,
+};
 use crate::motion::{thermal_angular_velocity, ThermalBody};
 use crate::rng::EventRng;
 
@@ -173,7 +175,7 @@ impl FreeSpace<'_> {
             let Some(rho) = rho else {
                 return jumps;
             };
-            *walker += crate::math::random_unit_vector_by_rejection(rng) * rho;
+            *walker += random_unit_vector_by_rejection(rng) * rho;
             jumps += 1;
             if (*walker - self.center).length_squared() > outer * outer {
                 last.forget();
