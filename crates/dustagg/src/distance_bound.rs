@@ -160,17 +160,7 @@ impl Level {
     /// rounded-down total (two units, 0.03 r0 at 8 r0, below it at worst).
     fn lower_exact(&mut self, cell: Key, p: Point) {
         let coordinates = p.to_array();
-        let gap_units = |axis: usize, i: i64| -> u8 {
-            if (i - cell[axis]).abs() > STENCIL_REACH {
-                return EXACT_CAP;
-            }
-            let low = i as Real * FINEST_CELL;
-            let gap = (low - coordinates[axis])
-                .max(coordinates[axis] - (low + FINEST_CELL))
-                .max(0.0);
-            // Rounded down; `as` saturates at 255, the cap.
-            (gap * gap * (1.0 / EXACT_UNIT_SQ)) as u8
-        };
+        let gap_units = |axis: usize, i: i64| gap_units(cell[axis], coordinates[axis], i);
         self.lower_about(cell, gap_units, u8::saturating_add);
     }
 
@@ -219,6 +209,76 @@ impl Level {
                 }
             }
         }
+    }
+}
+
+/// The squared gap, in `EXACT_UNIT_SQ` rounded down, along one axis between the finest cell
+/// `i` and a centre at `x` in cell `own` (`EXACT_CAP` beyond the stencil's reach).
+#[inline]
+fn gap_units(own: i64, x: Real, i: i64) -> u8 {
+    if (i - own).abs() > STENCIL_REACH {
+        return EXACT_CAP;
+    }
+    let low = i as Real * FINEST_CELL;
+    let gap = (low - x).max(x - (low + FINEST_CELL)).max(0.0);
+    // Rounded down; `as` saturates at 255, the cap.
+    (gap * gap * (1.0 / EXACT_UNIT_SQ)) as u8
+}
+
+/// Centres read as if they were inserted ([`DistanceBound::probe_with`]): the points, and the
+/// bounding box of every centre added with them (the box of a reading counts them all).
+#[derive(Clone, Copy, Debug)]
+pub struct Pending<'a> {
+    points: &'a [Point],
+    lower: Point,
+    upper: Point,
+}
+
+impl<'a> Pending<'a> {
+    /// `points`, of which the centres in `bounding_box` (`lower > upper` for none) are added.
+    pub fn new(points: &'a [Point], bounding_box: (Point, Point)) -> Self {
+        Self {
+            points,
+            lower: bounding_box.0,
+            upper: bounding_box.1,
+        }
+    }
+
+    /// The bounding box of `points`.
+    pub fn bounding_box(points: &[Point]) -> (Point, Point) {
+        points.iter().fold(
+            (
+                Point::splat(Real::INFINITY),
+                Point::splat(Real::NEG_INFINITY),
+            ),
+            |(lower, upper), p| (lower.min(*p), upper.max(*p)),
+        )
+    }
+
+    /// The distance of `cell` at level `k` once the points are inserted into a bound whose
+    /// finest level is `finest`, from its stored one `stored`: what `Level::lower_exact` or
+    /// `Level::occupy` would leave in it. (A point without a cell at `finest` is inserted
+    /// into no level.)
+    #[inline]
+    fn lowered(&self, stored: u8, cell: Key, k: usize, finest: usize) -> u8 {
+        self.points.iter().fold(stored, |d, p| {
+            let (Some(own), Some(_)) = (cell_of(*p, k), cell_of(*p, finest)) else {
+                return d;
+            };
+            let lower = if k == 0 {
+                let x = p.to_array();
+                let unit = |axis: usize| gap_units(own[axis], x[axis], cell[axis]);
+                unit(0).saturating_add(unit(2).saturating_add(unit(1)))
+            } else {
+                let far = (0..3).map(|a| (cell[a] - own[a]).abs()).max().unwrap_or(0);
+                if far <= STENCIL_REACH {
+                    far as u8
+                } else {
+                    u8::MAX
+                }
+            };
+            d.min(lower)
+        })
     }
 }
 
@@ -328,14 +388,59 @@ impl DistanceBound {
     /// Adds a point (a monomer centre). Points too far out for the cells (beyond 10^15 r0)
     /// are kept in the bounding box only, which still bounds the distance to them.
     pub fn insert(&mut self, p: Point) {
-        self.len += 1;
-        self.lower = self.lower.min(p);
-        self.upper = self.upper.max(p);
-        for (k, level) in self.levels.iter_mut().enumerate().skip(self.finest) {
+        self.extend_box(std::slice::from_ref(&p));
+        let (fine, coarse) = self.levels.split_at_mut(1);
+        Self::insert_finest(fine, self.finest, p);
+        Self::insert_coarse(coarse, self.finest, p);
+    }
+
+    /// Inserts `points` in order, as [`DistanceBound::insert`] each, with the finest level on
+    /// one rayon task and the coarser ones on another, which then runs `beside` (the levels
+    /// are independent, so this is the same bound bit for bit).
+    pub fn extend_beside(&mut self, points: &[Point], beside: impl FnOnce() + Send) {
+        self.extend_box(points);
+        let finest = self.finest;
+        let (fine, coarse) = self.levels.split_at_mut(1);
+        rayon::join(
+            || {
+                points
+                    .iter()
+                    .for_each(|p| Self::insert_finest(fine, finest, *p))
+            },
+            || {
+                beside();
+                points
+                    .iter()
+                    .for_each(|p| Self::insert_coarse(coarse, finest, *p));
+            },
+        );
+    }
+
+    fn extend_box(&mut self, points: &[Point]) {
+        for p in points {
+            self.len += 1;
+            self.lower = self.lower.min(*p);
+            self.upper = self.upper.max(*p);
+        }
+    }
+
+    /// Inserts `p` into level 0 (`fine`, one level) if kept (`finest == 0`) and `p` has a cell.
+    fn insert_finest(fine: &mut [Level], finest: usize, p: Point) {
+        if let (0, Some(cell)) = (finest, cell_of(p, 0)) {
+            fine[0].lower_exact(cell, p);
+        }
+    }
+
+    /// Inserts `p` into the levels from 1 (`coarse`) that are kept (from `finest`): up to the
+    /// first where its cell was already occupied, whose coarser cells are then too. A point
+    /// without a cell at `finest` is inserted into none.
+    fn insert_coarse(coarse: &mut [Level], finest: usize, p: Point) {
+        if cell_of(p, finest).is_none() {
+            return;
+        }
+        for (k, level) in (1..).zip(coarse.iter_mut()).skip(finest.saturating_sub(1)) {
             let Some(cell) = cell_of(p, k) else { return };
-            if k == 0 {
-                level.lower_exact(cell, p);
-            } else if level.occupy(cell) {
+            if level.occupy(cell) {
                 return;
             }
         }
@@ -358,7 +463,25 @@ impl DistanceBound {
     /// ([`Probe`]).
     #[inline]
     pub fn probe(&self, p: Point, cache: &mut BoundCache) -> Probe {
-        if self.len == 0 {
+        self.probe_over(p, cache, None)
+    }
+
+    /// [`DistanceBound::probe`] as it would read with the centres of `pending` inserted, bit
+    /// for bit, without inserting them (the speculative Brownian walks check their readings
+    /// so before the monomers of the walks before them are inserted). Each pending centre
+    /// lowers a cell to what its insertion would: insertion stops climbing at an occupied
+    /// cell only where the coarser cells already hold what it would write.
+    pub fn probe_with(&self, p: Point, cache: &mut BoundCache, pending: &Pending) -> Probe {
+        self.probe_over(p, cache, Some(pending))
+    }
+
+    #[inline(always)]
+    fn probe_over(&self, p: Point, cache: &mut BoundCache, pending: Option<&Pending>) -> Probe {
+        let (lower, upper) = match pending {
+            Some(more) => (self.lower.min(more.lower), self.upper.max(more.upper)),
+            None => (self.lower, self.upper),
+        };
+        if lower.cmpgt(upper).any() {
             return Probe {
                 value: Real::INFINITY,
                 reach: Real::INFINITY,
@@ -367,7 +490,7 @@ impl DistanceBound {
         }
         // Rounding: bounds are shrunk by a relative 1e-12 so they never pass the true distance.
         const SHRINK: Real = 1.0 - 1e-12;
-        let outside = (self.lower - p).max(p - self.upper).max(Point::ZERO);
+        let outside = (lower - p).max(p - upper).max(Point::ZERO);
         let mut best = outside.length() * SHRINK;
         let mut reach: Real = 0.0;
         let outside = best > 0.0;
@@ -394,10 +517,13 @@ impl DistanceBound {
             }
             let Some(cell) = cell_of(p, k) else { break };
             let level = &self.levels[k];
-            let d = match cache.blocks.get_mut(k) {
+            let mut d = match cache.blocks.get_mut(k) {
                 Some(slot) => level.distance_cached(cell, slot),
                 None => level.distance(cell),
             };
+            if let Some(more) = pending {
+                d = more.lowered(d, cell, k, self.finest);
+            }
             // The point's distance to the nearest face of its cell. Computed whatever `d`
             // is: it then overlaps the load of the cell instead of waiting for it.
             let mut gap = s;
@@ -468,5 +594,70 @@ mod tests {
         let mid = Point::new(100.5, 0.5, 0.5);
         let d = b.lower_bound(mid);
         assert!(d <= 100.0 && d > 40.0, "{d}");
+    }
+
+    /// A small DLA-like cluster: each point 2 r0 from a random earlier one.
+    fn chain(n: usize, seed: u64) -> Vec<Point> {
+        use rand::RngExt;
+        let mut rng = crate::rng::event_stream(seed, crate::rng::StreamKind::Analysis, 0);
+        let mut points = vec![Point::ZERO];
+        while points.len() < n {
+            let from = points[rng.random_range(0..points.len())];
+            let u = crate::math::random_unit_vector_by_rejection(&mut rng);
+            points.push(from + u * 2.0);
+        }
+        points
+    }
+
+    /// Reading with pending centres gives, bit for bit, what the bound with them inserted
+    /// reads, and so does reading with only the pending centres within the reach of the
+    /// reading without them; inserting in parallel builds the same levels as inserting one
+    /// by one. Checked at both finest levels the walks use, with points far outside the
+    /// cells' range among the pending ones.
+    #[test]
+    fn pending_centres_read_as_inserted() {
+        use rand::RngExt;
+        let mut rng = crate::rng::event_stream(5, crate::rng::StreamKind::Analysis, 1);
+        let (mut checked, mut lowered) = (0, 0);
+        for (round, finest) in (0..24).map(|r| (r, r % 2)) {
+            let points = chain(60 + 20 * round, round as u64);
+            let (stored, added) = points.split_at(points.len() - 1 - round % 7);
+            let mut added = added.to_vec();
+            if round % 5 == 0 {
+                added.push(Point::new(3e16, 0.0, 0.0));
+            }
+            let mut bound = DistanceBound::from_points_from_level(stored, finest);
+            let mut inserted = bound.clone();
+            added.iter().for_each(|p| inserted.insert(*p));
+            let pending = Pending::new(&added, Pending::bounding_box(&added));
+            for _ in 0..400 {
+                let p = Point::new(rng.random(), rng.random(), rng.random()) * 120.0
+                    - Point::splat(60.0);
+                let before = bound.probe(p, &mut BoundCache::default());
+                let after = inserted.probe(p, &mut BoundCache::default());
+                let with = bound.probe_with(p, &mut BoundCache::default(), &pending);
+                assert_eq!(with, after, "{p}");
+                let near: Vec<Point> = added
+                    .iter()
+                    .copied()
+                    .filter(|c| (*c - p).abs().max_element() < before.reach)
+                    .collect();
+                let filtered = Pending::new(&near, Pending::bounding_box(&added));
+                let value = bound
+                    .probe_with(p, &mut BoundCache::default(), &filtered)
+                    .value;
+                assert_eq!(value.to_bits(), after.value.to_bits(), "{p}");
+                checked += 1;
+                lowered += usize::from(after.value < before.value);
+            }
+            bound.extend_beside(&added, || ());
+            assert_eq!(bound.len, inserted.len);
+            assert_eq!((bound.lower, bound.upper), (inserted.lower, inserted.upper));
+            for (a, b) in bound.levels.iter().zip(&inserted.levels) {
+                assert_eq!(a.index, b.index);
+                assert!(a.blocks == b.blocks);
+            }
+        }
+        assert!(lowered > checked / 20, "{lowered} of {checked}");
     }
 }

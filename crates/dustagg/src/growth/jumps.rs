@@ -45,7 +45,7 @@
 
 use super::cover::ProjectileCover;
 use super::footprint::Footprint;
-use crate::distance_bound::{BoundCache, DistanceBound, Probe};
+use crate::distance_bound::{BoundCache, DistanceBound, Pending, Probe};
 use crate::math::{
     random_rotation, random_unit_vector_by_rejection, Point, Real, Rotation, CONTACT_DISTANCE,
 };
@@ -113,6 +113,28 @@ impl FreeSpace<'_> {
     /// The free distance at `p` (see [`LastQuery::free_at`]), and the reading of the bound it
     /// took (`None` where the bounding sphere or the cover decides).
     pub(crate) fn free_distance(&self, p: Point, cache: &mut BoundCache) -> (Real, Option<Probe>) {
+        self.free_distance_over(p, cache, None)
+    }
+
+    /// [`FreeSpace::free_distance`] with the target's `pending` monomers read as inserted
+    /// into its bound ([`DistanceBound::probe_with`]; walks without a cover only).
+    pub(crate) fn free_distance_with(
+        &self,
+        p: Point,
+        cache: &mut BoundCache,
+        pending: &Pending,
+    ) -> (Real, Option<Probe>) {
+        debug_assert!(self.cover.is_none());
+        self.free_distance_over(p, cache, Some(pending))
+    }
+
+    #[inline(always)]
+    fn free_distance_over(
+        &self,
+        p: Point,
+        cache: &mut BoundCache,
+        pending: Option<&Pending>,
+    ) -> (Real, Option<Probe>) {
         let sphere = (p - self.center).length() - self.radius;
         let threshold = self.contact + (MIN_JUMP_STEPS + 1.0) * self.step;
         // Asking the bound only helps when the sphere alone does not allow a jump.
@@ -130,7 +152,10 @@ impl FreeSpace<'_> {
                     (free, None)
                 }
                 (Some(bound), None) => {
-                    let probe = bound.probe(p, cache);
+                    let probe = match pending {
+                        Some(pending) => bound.probe_with(p, cache, pending),
+                        None => bound.probe(p, cache),
+                    };
                     (sphere.max(probe.value), Some(probe))
                 }
                 (None, _) => (sphere, None),

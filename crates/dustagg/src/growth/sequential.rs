@@ -24,11 +24,12 @@ use super::brownian::TargetBound;
 use super::jumps::FreeSpace;
 use super::migration::{migrate, Migration, MIGRATION_REACH};
 use super::progress::{Advanced, GrowthStats, Progress};
-use super::speculation::{Suspects, Trace};
+use super::speculation::Trace;
 use super::steps::{drag_body, BrownianSteps, BrownianWalk, DragBody};
 use super::target::{GrowingTarget, TargetBookkeeping};
 use super::{GrowthError, Stop};
 use crate::aggregate::Aggregate;
+use crate::distance_bound::Pending;
 use crate::math::CONTACT_DISTANCE;
 use crate::math::{Point, Real};
 use crate::rng::event_stream;
@@ -113,12 +114,17 @@ impl Growing {
         members: &[Point],
         (trajectories, jumps): (u64, u64),
         event: u64,
+        pending: bool,
     ) {
         self.stats.collisions += 1;
         self.stats.trajectories += trajectories;
         self.stats.jumps += jumps;
         for &p in members {
-            self.target.add(p);
+            if pending {
+                self.target.add_pending(p);
+            } else {
+                self.target.add(p);
+            }
             self.events.push(event);
         }
         progress.advance(members.len() as u64);
@@ -169,7 +175,7 @@ impl Growing {
                 (members, (trajectories, 0))
             }
         };
-        self.commit(progress, &members, counts, j);
+        self.commit(progress, &members, counts, j, false);
     }
 
     /// Runs a batch of up to `batch` Brownian events (steps of one fixed length onto the fixed
@@ -223,69 +229,86 @@ impl Growing {
             })
             .collect();
         // Each walk checked, in parallel, against the speculative arrivals before it (these
-        // are the committed ones until the first walk is made again): `None` if a cast may
-        // change, else the bound readings to read again once those arrivals are committed.
+        // are the committed ones until the first walk is made again), with their monomers
+        // read as inserted: whether it holds if they are committed.
         let speculative: Vec<Point> = walked
             .iter()
             .flat_map(|(_, a, _)| a.members.iter().copied())
             .collect();
-        let mut firsts = Vec::with_capacity(walked.len());
+        let mut before = Vec::with_capacity(walked.len());
         let mut count = 0;
+        let mut added_box = Pending::bounding_box(&[]);
         for (_, a, _) in &walked {
-            firsts.push(count);
+            before.push((count, added_box));
+            let more = Pending::bounding_box(&a.members);
+            added_box = (added_box.0.min(more.0), added_box.1.max(more.1));
             count += a.members.len();
         }
-        let suspects: Vec<Option<Suspects>> = walked
+        let contact = |projectile: &Projectile| projectile.radius + CONTACT_DISTANCE;
+        let holds: Vec<bool> = walked
             .par_iter()
-            .zip(&firsts)
-            .map(|((_, _, trace), &first)| trace.suspects(&speculative[..first], bound_box))
+            .zip(&before)
+            .map(|((projectile, _, trace), &(first, added_box))| {
+                let added = &speculative[..first];
+                let free = FreeSpace {
+                    bound,
+                    cover: None,
+                    center,
+                    radius,
+                    contact: contact(projectile),
+                    step: walk.mean_free_path,
+                };
+                trace
+                    .suspects(added, bound_box)
+                    .is_some_and(|s| trace.readings_hold_with(&s, &free, added, added_box))
+            })
             .collect();
+        // Walks that hold are committed as pending monomers, inserted together when the
+        // batch ends or a walk must be made again on the target as it is.
         let mut added: Vec<Point> = Vec::new();
         let mut speculation_holds = true;
-        for ((i, (projectile, arrival, trace)), suspects) in (j..).zip(walked).zip(suspects) {
+        for ((i, (projectile, arrival, trace)), held) in (j..).zip(walked).zip(holds) {
             if self.target.bounding_sphere() != (center, radius) {
                 break;
             }
-            let bound_now = self.target.distance_bound();
-            let free = FreeSpace {
-                bound: bound_now,
-                cover: None,
-                center,
-                radius,
-                contact: projectile.radius + CONTACT_DISTANCE,
-                step: walk.mean_free_path,
-            };
-            let keep = if speculation_holds {
-                suspects.is_some_and(|s| trace.readings_hold(&s, &free))
-            } else {
-                trace.holds_with(&added, bound_box, &free)
-            };
+            let keep = speculation_holds && held;
             let arrival = if keep {
                 arrival
             } else {
-                speculation_holds = false;
-                let mut rng = event_stream(run.seed, run.kind, i);
-                super::brownian::arrive(
-                    self.target.grid(),
-                    bound_now,
+                self.target.flush();
+                let bound_now = self.target.distance_bound();
+                let free = FreeSpace {
+                    bound: bound_now,
+                    cover: None,
                     center,
                     radius,
-                    &projectile,
-                    walk,
-                    &mut rng,
-                )
+                    contact: contact(&projectile),
+                    step: walk.mean_free_path,
+                };
+                if !speculation_holds && trace.holds_with(&added, bound_box, &free) {
+                    arrival
+                } else {
+                    speculation_holds = false;
+                    let mut rng = event_stream(run.seed, run.kind, i);
+                    super::brownian::arrive(
+                        self.target.grid(),
+                        bound_now,
+                        center,
+                        radius,
+                        &projectile,
+                        walk,
+                        &mut rng,
+                    )
+                }
             };
-            self.commit(
-                progress,
-                &arrival.members,
-                (arrival.steps, arrival.jumps),
-                i,
-            );
+            let counts = (arrival.steps, arrival.jumps);
+            self.commit(progress, &arrival.members, counts, i, speculation_holds);
             added.extend_from_slice(&arrival.members);
             if let Ok(mut pool) = self.traces.lock() {
                 pool.push(trace);
             }
         }
+        self.target.flush();
     }
 
     /// A speculative arrival whose migration is checked against the monomers `added` since its
@@ -389,7 +412,13 @@ impl Growing {
                     arrive(self.target.grid(), center, radius, run, i)
                 };
                 let trajectories = arrival.trajectories();
-                self.commit(progress, arrival.members.as_slice(), (trajectories, 0), i);
+                self.commit(
+                    progress,
+                    arrival.members.as_slice(),
+                    (trajectories, 0),
+                    i,
+                    false,
+                );
                 added.push((arrival.center, arrival.radius));
             }
             keep_awake.store(false, Ordering::Release);

@@ -26,7 +26,7 @@
 
 use super::footprint::Footprint;
 use super::jumps::FreeSpace;
-use crate::distance_bound::{BoundCache, Probe};
+use crate::distance_bound::{BoundCache, Pending, Probe};
 use crate::math::{Point, Real, Vector, CONTACT_DISTANCE};
 
 /// Slack (r0) of the tests that a new monomer changes no reading.
@@ -217,6 +217,36 @@ impl Trace {
         suspects.queries.iter().all(|&i| {
             let q = &self.queries[i as usize];
             let (now, _) = free.free_distance(q.at, &mut cache);
+            if q.jumped {
+                now.to_bits() == q.free.to_bits()
+            } else {
+                free.radius_from(now).is_none()
+            }
+        })
+    }
+
+    /// [`Trace::readings_hold`] on the target as it was, with the monomers `added` since
+    /// (whose bounding box is `added_box`) read as inserted into its bound: each reading sees
+    /// those within its reach only, the only ones that can change it ([`Probe`]).
+    pub(crate) fn readings_hold_with(
+        &self,
+        suspects: &Suspects,
+        free: &FreeSpace,
+        added: &[Point],
+        added_box: (Point, Point),
+    ) -> bool {
+        let mut cache = BoundCache::default();
+        let mut near = Vec::new();
+        suspects.queries.iter().all(|&i| {
+            let q = &self.queries[i as usize];
+            near.clear();
+            near.extend(
+                added
+                    .iter()
+                    .filter(|c| (**c - q.at).abs().max_element() < q.reach),
+            );
+            let (now, _) =
+                free.free_distance_with(q.at, &mut cache, &Pending::new(&near, added_box));
             if q.jumped {
                 now.to_bits() == q.free.to_bits()
             } else {

@@ -17,6 +17,9 @@ pub(crate) struct GrowingTarget {
     bookkeeping: TargetBookkeeping,
     /// The distance bound of Brownian walks with jumps (kept only for them).
     bound: Option<DistanceBound>,
+    /// Monomers counted in the bookkeeping but not yet in the grid and the bound
+    /// ([`GrowingTarget::add_pending`]).
+    pending: Vec<Point>,
 }
 
 /// Everything about a target besides its monomers, bit for bit (for checkpoints).
@@ -68,6 +71,7 @@ impl GrowingTarget {
                 second_moment_bits: [0.0f64.to_bits(); 6],
             },
             bound: None,
+            pending: Vec::new(),
         }
     }
 
@@ -80,8 +84,9 @@ impl GrowingTarget {
         self
     }
 
-    /// The distance bound, if the target keeps one.
+    /// The distance bound, if the target keeps one (without the pending monomers).
     pub(crate) fn distance_bound(&self) -> Option<&DistanceBound> {
+        debug_assert!(self.pending.is_empty());
         self.bound.as_ref()
     }
 
@@ -104,6 +109,7 @@ impl GrowingTarget {
             grid,
             bookkeeping,
             bound: None,
+            pending: Vec::new(),
         })
     }
 
@@ -111,16 +117,20 @@ impl GrowingTarget {
         self.bookkeeping
     }
 
+    /// The grid of the monomers (without the pending ones).
     pub(crate) fn grid(&self) -> &SpatialGrid {
+        debug_assert!(self.pending.is_empty());
         &self.grid
     }
 
-    pub(crate) fn into_grid(self) -> SpatialGrid {
+    pub(crate) fn into_grid(mut self) -> SpatialGrid {
+        self.flush();
         self.grid
     }
 
+    /// Monomers, the pending ones included.
     pub(crate) fn len(&self) -> usize {
-        self.grid.len()
+        self.grid.len() + self.pending.len()
     }
 
     /// Sum of all centres (for the centre of mass).
@@ -135,13 +145,13 @@ impl GrowingTarget {
 
     /// Centre of mass.
     pub(crate) fn center_of_mass(&self) -> Point {
-        self.sum() / self.grid.len().max(1) as Real
+        self.sum() / self.len().max(1) as Real
     }
 
     /// Inertia tensor about the centre of mass in `m0 r0^2`, monomers as solid spheres
     /// ([`crate::mass::inertia_from_central_moments`]), from the running second moments.
     pub(crate) fn inertia(&self) -> glam::DMat3 {
-        let n = self.grid.len();
+        let n = self.len();
         let c = self.center_of_mass();
         let s = self.bookkeeping.second_moment_bits.map(f64::from_bits);
         let m = n as Real;
@@ -159,7 +169,7 @@ impl GrowingTarget {
     /// The target as thermal motion sees it: its mass and inertia tensor.
     pub(crate) fn thermal_body(&self) -> crate::motion::ThermalBody {
         crate::motion::ThermalBody {
-            mass: self.grid.len() as Real,
+            mass: self.len() as Real,
             inertia: self.inertia(),
         }
     }
@@ -174,7 +184,7 @@ impl GrowingTarget {
 
     /// Radius of gyration about the centre of mass, from the running second moments.
     pub(crate) fn radius_of_gyration(&self) -> Real {
-        let n = self.grid.len().max(1) as Real;
+        let n = self.len().max(1) as Real;
         let s = self.bookkeeping.second_moment_bits.map(f64::from_bits);
         ((s[0] + s[1] + s[2]) / n - self.center_of_mass().length_squared())
             .max(0.0)
@@ -182,10 +192,45 @@ impl GrowingTarget {
     }
 
     pub(crate) fn add(&mut self, p: Point) {
+        debug_assert!(self.pending.is_empty());
         self.grid.insert(p);
         if let Some(bound) = &mut self.bound {
             bound.insert(p);
         }
+        self.account(p);
+    }
+
+    /// Adds `p` to the bookkeeping now and to the grid and the bound at the next
+    /// [`GrowingTarget::flush`] (or re-centring): the same target once flushed, with the
+    /// insertions of many monomers made together, on two threads.
+    pub(crate) fn add_pending(&mut self, p: Point) {
+        self.pending.push(p);
+        self.account(p);
+    }
+
+    /// Inserts the pending monomers into the grid and the bound, in order (the grid beside
+    /// the bound's coarse levels, [`DistanceBound::extend_beside`]).
+    pub(crate) fn flush(&mut self) {
+        if self.pending.is_empty() {
+            return;
+        }
+        let pending = std::mem::take(&mut self.pending);
+        let grid = &mut self.grid;
+        let mut into_grid = || {
+            for p in &pending {
+                grid.insert(*p);
+            }
+        };
+        match &mut self.bound {
+            Some(bound) => bound.extend_beside(&pending, into_grid),
+            None => into_grid(),
+        }
+        self.pending = pending;
+        self.pending.clear();
+    }
+
+    /// Counts `p`, which is in the grid or pending, in the sums and the sphere.
+    fn account(&mut self, p: Point) {
         let book = &mut self.bookkeeping;
         book.sum_bits = bits(book.sum() + p);
         let products = [
@@ -199,15 +244,19 @@ impl GrowingTarget {
         for (sum, product) in book.second_moment_bits.iter_mut().zip(products) {
             *sum = (f64::from_bits(*sum) + product).to_bits();
         }
-        if self.grid.len() >= book.next_recentre {
-            let center = book.sum() / self.grid.len() as Real;
+        let len = self.len();
+        if len >= self.bookkeeping.next_recentre {
+            self.flush();
+            let book = &mut self.bookkeeping;
+            let center = book.sum() / len as Real;
             let mut radius2: Real = 0.0;
             self.grid
                 .for_each_position(|q| radius2 = radius2.max((q - center).length_squared()));
             book.center_bits = bits(center);
             book.radius_bits = radius2.sqrt().to_bits();
-            book.next_recentre = 2 * self.grid.len();
+            book.next_recentre = 2 * len;
         } else {
+            let book = &mut self.bookkeeping;
             book.radius_bits = book.radius().max((p - book.center()).length()).to_bits();
         }
     }
