@@ -23,16 +23,17 @@
 //! the point's cell at each coarser level, stopping at the first level where the cell was
 //! already occupied (its parents are then too), and lowers the Chebyshev distances of the
 //! `9^3` cells about each newly occupied cell: O(1) per monomer. Cells are kept in blocks of
-//! `8^3` (one byte each), hashed by their integer coordinates, so memory follows the volume
-//! within `CAP` cells of the monomers at each scale, not the bounding box.
+//! `8^3` (one byte each), hashed by their integer coordinates packed into one word, so memory
+//! follows the volume within `CAP` cells of the monomers at each scale, not the bounding box.
 
 use crate::math::{floor_to_i64, Point, Real};
 use rustc_hash::FxHashMap;
 
 /// Edge of a cell of the finest level, in r0.
 pub const FINEST_CELL: Real = 2.0;
-/// Levels of the pyramid: the coarsest cells are `4 * 2^23` r0, past any grown aggregate.
-const LEVELS: usize = 24;
+/// Levels of the pyramid: the coarsest cells are `2^20` r0, past any grown aggregate, and
+/// their reach (`CAP` cells, 5.2e6 r0) stays well inside the cells' range ([`CELL_RANGE`]).
+const LEVELS: usize = 20;
 /// Largest stored Chebyshev distance, in cells (must stay below the block edge).
 const CAP: u8 = 5;
 /// Cells along each axis, about an inserted point's cell, whose distance it may lower: cells
@@ -59,11 +60,31 @@ const _: () = assert!((CAP as i64) < BLOCK_CELLS);
 
 type Key = [i64; 3];
 
+/// Bits of each packed block coordinate ([`block_key`]).
+const KEY_BITS: u32 = 21;
+/// Cells kept along each axis about the origin, at every level: `|cell| < CELL_RANGE`, so a
+/// block coordinate fits [`KEY_BITS`] signed bits (`1.7e7` r0 at level 0). Points without a
+/// cell at the finest level kept are kept in the bounding box only, and a reading of the
+/// pyramid at `q` is capped by the Chebyshev distance from `q` to the range's faces, the least
+/// distance to any of them.
+const CELL_RANGE: Real = (1u64 << (KEY_BITS - 1 + BLOCK_SHIFT)) as Real;
+
+/// The hash key of a block: its three coordinates, each below `2^(KEY_BITS - 1)` in
+/// magnitude ([`CELL_RANGE`]), packed one-to-one into a word (a third of the key's bytes, and
+/// one multiplication to hash).
+#[inline]
+fn block_key(block: Key) -> u64 {
+    const MASK: u64 = (1 << KEY_BITS) - 1;
+    (block[0] as u64 & MASK)
+        | ((block[1] as u64 & MASK) << KEY_BITS)
+        | ((block[2] as u64 & MASK) << (2 * KEY_BITS))
+}
+
 /// One level: blocks of capped distances (the finest level's squared ones in `EXACT_UNIT_SQ`,
 /// the others' Chebyshev ones in cells), found through a hash of their coordinates.
 #[derive(Clone, Debug)]
 struct Level {
-    index: FxHashMap<Key, u32>,
+    index: FxHashMap<u64, u32>,
     blocks: Vec<[u8; BLOCK_LEN]>,
     /// The distance of a cell no centre lowered.
     cap: u8,
@@ -78,13 +99,13 @@ const CACHED_LEVELS: usize = 4;
 /// walker's): a query in the same block skips the hash look-up.
 #[derive(Clone, Copy, Debug)]
 pub struct BoundCache {
-    blocks: [(Key, u32); CACHED_LEVELS],
+    blocks: [(u64, u32); CACHED_LEVELS],
 }
 
 impl Default for BoundCache {
     fn default() -> Self {
         Self {
-            blocks: [([i64::MIN; 3], ABSENT); CACHED_LEVELS],
+            blocks: [(u64::MAX, ABSENT); CACHED_LEVELS],
         }
     }
 }
@@ -100,7 +121,7 @@ impl Level {
 
     /// The storage index of a block, or `ABSENT`.
     #[inline]
-    fn find(&self, block: Key) -> u32 {
+    fn find(&self, block: u64) -> u32 {
         self.index.get(&block).copied().unwrap_or(ABSENT)
     }
 
@@ -116,7 +137,7 @@ impl Level {
 
     /// [`Level::distance`] through the cache slot of this level.
     #[inline]
-    fn distance_cached(&self, cell: Key, slot: &mut (Key, u32)) -> u8 {
+    fn distance_cached(&self, cell: Key, slot: &mut (u64, u32)) -> u8 {
         let (block, i) = split(cell);
         if slot.0 != block {
             *slot = (block, self.find(block));
@@ -129,7 +150,7 @@ impl Level {
 
     fn block_mut(&mut self, block: Key) -> &mut [u8; BLOCK_LEN] {
         let next = self.blocks.len() as u32;
-        let b = *self.index.entry(block).or_insert(next);
+        let b = *self.index.entry(block_key(block)).or_insert(next);
         if b == next {
             self.blocks.push([self.cap; BLOCK_LEN]);
         }
@@ -324,20 +345,21 @@ fn cell_size(k: usize) -> Real {
     FINEST_CELL * (1u64 << k) as Real
 }
 
-/// The cell of `p` at level `k`, or `None` beyond the range of `i64` cells (such a point is
-/// never stored; queries there get the bounding-box bound). Cell edges are powers of two, so
-/// the product with the inverse is the exact quotient.
+/// The cell of `p` at level `k`, or `None` beyond [`CELL_RANGE`] cells (such a point is never
+/// stored; queries there get the bounding-box bound). Cell edges are powers of two, so the
+/// product with the inverse is the exact quotient.
 #[inline]
 fn cell_of(p: Point, k: usize) -> Option<Key> {
     let v = p * (1.0 / cell_size(k));
-    (v.is_finite() && v.abs().max_element() < 1e15)
+    (v.is_finite() && v.abs().max_element() < CELL_RANGE)
         .then(|| [floor_to_i64(v.x), floor_to_i64(v.y), floor_to_i64(v.z)])
 }
 
-/// Block of a cell and the cell's index in it.
-fn split(cell: Key) -> (Key, usize) {
+/// The key of a cell's block and the cell's index in it.
+#[inline]
+fn split(cell: Key) -> (u64, usize) {
     let m = BLOCK_CELLS - 1;
-    let block = cell.map(|c| c >> BLOCK_SHIFT);
+    let block = block_key(cell.map(|c| c >> BLOCK_SHIFT));
     let i = ((cell[0] & m) | ((cell[1] & m) << BLOCK_SHIFT) | ((cell[2] & m) << (2 * BLOCK_SHIFT)))
         as usize;
     (block, i)
@@ -385,8 +407,9 @@ impl DistanceBound {
         self.len == 0
     }
 
-    /// Adds a point (a monomer centre). Points too far out for the cells (beyond 10^15 r0)
-    /// are kept in the bounding box only, which still bounds the distance to them.
+    /// Adds a point (a monomer centre). Points too far out for the cells (`CELL_RANGE` cells
+    /// of the finest level kept, 1.7e7 r0 at level 0) are kept in the bounding box only,
+    /// which still bounds the distance to them.
     pub fn insert(&mut self, p: Point) {
         self.extend_box(std::slice::from_ref(&p));
         let (fine, coarse) = self.levels.split_at_mut(1);
@@ -491,7 +514,8 @@ impl DistanceBound {
         // Rounding: bounds are shrunk by a relative 1e-12 so they never pass the true distance.
         const SHRINK: Real = 1.0 - 1e-12;
         let outside = (lower - p).max(p - upper).max(Point::ZERO);
-        let mut best = outside.length() * SHRINK;
+        let from_box = outside.length() * SHRINK;
+        let mut best = from_box;
         let mut reach: Real = 0.0;
         let outside = best > 0.0;
         if !best.is_finite() {
@@ -551,8 +575,11 @@ impl DistanceBound {
                 break;
             }
         }
+        // Points beyond the cells' range are at least this far (`CELL_RANGE`);
+        // it binds only within the coarsest level's reach of the range's faces.
+        let range = CELL_RANGE * cell_size(self.finest) - p.abs().max_element();
         Probe {
-            value: best,
+            value: best.min((range * SHRINK).max(from_box)),
             reach,
             outside,
         }
@@ -569,7 +596,7 @@ impl DistanceBound {
             .iter()
             .map(|l| {
                 l.blocks.capacity() * BLOCK_LEN
-                    + l.index.capacity() * (std::mem::size_of::<(Key, u32)>() + 1)
+                    + l.index.capacity() * (std::mem::size_of::<(u64, u32)>() + 1)
             })
             .sum()
     }
@@ -594,6 +621,51 @@ mod tests {
         let mid = Point::new(100.5, 0.5, 0.5);
         let d = b.lower_bound(mid);
         assert!(d <= 100.0 && d > 40.0, "{d}");
+    }
+
+    /// Blocks near the edge of the cells' range, on either side of the origin along each
+    /// axis, keep keys of their own: the bound stays below the true distance and tight.
+    #[test]
+    fn blocks_at_the_edge_of_the_range_are_distinct() {
+        let edge = CELL_RANGE * FINEST_CELL - 20.0;
+        let corners: Vec<Point> = (0..8)
+            .map(|c| {
+                let sign = |bit: usize| if c >> bit & 1 == 1 { edge } else { -edge };
+                Point::new(sign(0), sign(1), sign(2))
+            })
+            .collect();
+        let bound = DistanceBound::from_points(&corners);
+        for corner in &corners {
+            for offset in [0.0, 3.0, 6.0] {
+                let q = *corner - corner.signum() * offset;
+                let nearest = corners
+                    .iter()
+                    .map(|c| (*c - q).length())
+                    .fold(Real::INFINITY, Real::min);
+                let d = bound.lower_bound(q);
+                // Within the finest level's cap, within a cell's diagonal of the distance.
+                let slack = if nearest < 7.0 {
+                    2.0 * 3f64.sqrt()
+                } else {
+                    nearest
+                };
+                assert!(d <= nearest && d >= nearest - slack, "{q}: {d} {nearest}");
+                assert!(d > 0.0 || offset == 0.0, "{q}: {d}");
+            }
+        }
+        // A point beyond the range is kept in the box only, and the pyramid, which does not
+        // hold it, is not read past it.
+        let far = Point::new(0.0, 0.0, edge + 40.0);
+        let beyond = DistanceBound::from_points(&[Point::ZERO, far]);
+        assert_eq!(beyond.len(), 2);
+        let d = beyond.lower_bound(Point::new(0.0, 0.0, edge + 80.0));
+        assert!(d > 39.0 && d <= 40.0, "{d}");
+        for z in [edge - 100.0, edge - 1e5, edge - 4e6] {
+            let q = Point::new(0.0, 0.0, z);
+            let d = beyond.lower_bound(q);
+            assert!(d <= (far - q).length() && d <= q.length(), "{z}: {d}");
+        }
+        assert!(beyond.lower_bound(Point::new(0.0, 0.0, 1e4)) > 5e3);
     }
 
     /// A small DLA-like cluster: each point 2 r0 from a random earlier one.
