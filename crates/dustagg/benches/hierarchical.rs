@@ -32,6 +32,7 @@ fn peak_rss_bytes() -> Option<u64> {
 }
 
 fn main() {
+    common::allocate_as_the_cli_does();
     let chosen: Vec<u64> = std::env::args()
         .skip(1)
         .filter_map(|a| a.parse().ok())

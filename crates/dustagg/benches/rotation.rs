@@ -31,6 +31,7 @@ fn run(params: &GrowthParams, projectile_size: u64) -> (f64, Vec<(u64, f64)>) {
 }
 
 fn main() {
+    common::allocate_as_the_cli_does();
     let scale = if std::env::args().any(|a| a == "x10") {
         10
     } else {

@@ -295,9 +295,14 @@ pub(crate) fn arrive_traced(
             };
             if let Some(t) = hit {
                 walker += direction * t;
-                let members = match &cover {
-                    Some((cover, _)) => cover.placed(walker),
-                    None => body.iter().map(|q| walker + *q).collect(),
+                // The body becomes the arrival in place (no second copy of the members).
+                let members = match cover {
+                    Some((cover, _)) => cover.into_placed(walker),
+                    None => {
+                        let mut body = body;
+                        body.iter_mut().for_each(|q| *q = walker + *q);
+                        body
+                    }
                 };
                 return BrownianArrival {
                     members,

@@ -125,13 +125,34 @@ impl ProjectileCover {
         }
     }
 
-    /// The members, moved by `walker`, in the order they were given.
-    pub(crate) fn placed(&self, walker: Point) -> Vec<Point> {
-        let mut placed = vec![Point::ZERO; self.members.len()];
-        for (q, &i) in self.members.iter().zip(&self.order) {
-            placed[i as usize] = walker + *q;
+    /// The members, moved by `walker`, in the order they were given: put back in place (by
+    /// following the cycles of the permutation), so the cover's members become the result
+    /// without a second copy of them, when a collision holds the most memory.
+    pub(crate) fn into_placed(self, walker: Point) -> Vec<Point> {
+        const PLACED: u32 = u32::MAX;
+        let Self {
+            mut members,
+            mut order,
+            levels,
+        } = self;
+        drop(levels);
+        for start in 0..members.len() {
+            if order[start] == PLACED {
+                continue;
+            }
+            // `members[k]` belongs at `order[k]`: carry each along its cycle.
+            let mut carried = members[start];
+            let mut at = std::mem::replace(&mut order[start], PLACED) as usize;
+            while at != start {
+                std::mem::swap(&mut carried, &mut members[at]);
+                at = std::mem::replace(&mut order[at], PLACED) as usize;
+            }
+            members[start] = carried;
         }
-        placed
+        for q in &mut members {
+            *q = walker + *q;
+        }
+        members
     }
 
     /// The smallest lower bound, over the members with the walker at `walker`, on their
@@ -344,7 +365,7 @@ mod tests {
             // The members come back in their order.
             let shift = Point::new(3.0, -7.5, 0.25);
             let expected: Vec<Point> = members.iter().map(|q| shift + *q).collect();
-            assert_eq!(cover.placed(shift), expected);
+            assert_eq!(cover.clone().into_placed(shift), expected);
             let mut rng = event_stream(seed, StreamKind::Analysis, 1);
             for _ in 0..200 {
                 let walker = Point::new(
