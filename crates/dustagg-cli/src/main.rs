@@ -69,17 +69,8 @@ fn main() -> ExitCode {
     unsafe {
         libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
     }
-    // A collision's grid and distance bound (tens of MB each at 10^6 monomers) are freed
-    // when it ends. With glibc's default, the first such frees raise its mmap threshold (up
-    // to 32 MiB), and later buffers of that size stay in its heaps once freed, fragmenting
-    // them: DLCA of 2^20 peaked 20-25 MiB higher. A fixed threshold maps every block of
-    // 1 MiB or more on its own and returns it when freed (BPCA of 10^7 makes as many page
-    // faults either way).
-    // SAFETY: `mallopt` only sets a parameter of the allocator; no thread has started.
-    #[cfg(all(target_os = "linux", target_env = "gnu"))]
-    unsafe {
-        libc::mallopt(libc::M_MMAP_THRESHOLD, 1 << 20);
-    }
+    // Before any thread starts: freed collision buffers go back to the system.
+    dustagg::allocator::return_large_blocks_when_freed();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(error) => return report_usage_error(error),

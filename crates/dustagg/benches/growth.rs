@@ -10,9 +10,6 @@
 //! e.g. `dla:1000000@1 dla:1000000@2`. Each case runs in a fresh process so that its peak
 //! resident memory (VmHWM) is its own. The Brownian cases also report jumps per collision.
 
-#[allow(dead_code)] // `Tenths` serves the other benchmarks
-mod common;
-
 use dustagg::growth::{grow, Grown, GrowthMode, GrowthParams, WalkKind};
 use std::time::Instant;
 
@@ -24,7 +21,8 @@ fn peak_rss_bytes() -> Option<u64> {
 }
 
 fn main() {
-    common::allocate_as_the_cli_does();
+    // As the `dustagg` command does, so the peak memory measured is the one it sees.
+    dustagg::allocator::return_large_blocks_when_freed();
     let args: Vec<String> = std::env::args()
         .skip(1)
         .filter(|a| a.contains(':'))

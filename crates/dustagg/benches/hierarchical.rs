@@ -32,7 +32,8 @@ fn peak_rss_bytes() -> Option<u64> {
 }
 
 fn main() {
-    common::allocate_as_the_cli_does();
+    // As the `dustagg` command does, so the peak memory measured is the one it sees.
+    dustagg::allocator::return_large_blocks_when_freed();
     let chosen: Vec<u64> = std::env::args()
         .skip(1)
         .filter_map(|a| a.parse().ok())

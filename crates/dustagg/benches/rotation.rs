@@ -31,7 +31,8 @@ fn run(params: &GrowthParams, projectile_size: u64) -> (f64, Vec<(u64, f64)>) {
 }
 
 fn main() {
-    common::allocate_as_the_cli_does();
+    // As the `dustagg` command does, so the peak memory measured is the one it sees.
+    dustagg::allocator::return_large_blocks_when_freed();
     let scale = if std::env::args().any(|a| a == "x10") {
         10
     } else {

@@ -22,6 +22,7 @@
 #![warn(missing_docs)]
 
 pub mod aggregate;
+pub mod allocator;
 pub mod analysis;
 pub mod contact;
 pub mod disk;

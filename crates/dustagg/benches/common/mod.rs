@@ -5,18 +5,6 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
 use std::time::Instant;
 
-/// Sets the allocator up as the `dustagg` command does (its `main`): blocks of 1 MiB and
-/// more are mapped on their own and returned when freed, so the peak memory measured is the
-/// one a user of the command sees.
-pub fn allocate_as_the_cli_does() {
-    // SAFETY: `mallopt` only sets a parameter of glibc's allocator; called before any thread
-    // starts.
-    #[cfg(all(target_os = "linux", target_env = "gnu"))]
-    unsafe {
-        libc::mallopt(libc::M_MMAP_THRESHOLD, 1 << 20);
-    }
-}
-
 /// Records when each tenth of the monomers was placed: `(monomers placed, seconds)`.
 pub struct Tenths {
     pub start: Instant,
