@@ -11,10 +11,17 @@
 //! find a cell's run through a bitmask of occupied cells; blocks of at least `DENSE_FROM`
 //! monomers keep a direct table of cell starts. Each block also keeps one *near* bit
 //! per cell, set when a monomer lies in the cell's 3x3x3 neighbourhood: ray casts skip absent
-//! blocks and cells whose bit is clear, which makes empty space cheap to cross.
+//! blocks and cells whose bit is clear, which makes empty space cheap to cross. An occupied bit
+//! per cell settles an empty row of a query without reading the cell table.
+//!
+//! Compact grids look blocks up in a dense array over the blocks' box (module `dense_index`) as
+//! well as the hash map, one load instead of a probe of a table that outgrows the caches.
 
 use crate::math::{floor_to_i64, Point, Real};
+use dense_index::DenseBlockIndex;
 use rustc_hash::FxHashMap;
+
+mod dense_index;
 
 /// Edge length of a grid cell, in units of `r0`.
 pub const CELL_SIZE: Real = 2.125;
@@ -31,7 +38,7 @@ const NEAR_WORDS: usize = CELLS_PER_BLOCK / 64;
 // `mark_near` relies on one near word being one z-plane of a block.
 const _: () = assert!(NEAR_WORDS == BLOCK_CELLS as usize);
 /// Block cache value of a block that is not stored.
-const ABSENT: u32 = u32::MAX;
+pub(crate) const ABSENT: u32 = u32::MAX;
 
 /// Integer coordinates of a cell or block.
 pub(crate) type CellCoord = [i64; 3];
@@ -57,14 +64,19 @@ const COARSE_ERROR: Real = 1e-4;
 /// The monomers of one block, sorted by cell. Cell runs are found from a bitmask of occupied
 /// cells and the start of each occupied cell, so a sparse block costs memory for the cells it
 /// uses only (about 200 bytes plus 2 per occupied cell).
+///
+/// Both kinds of block begin with their near and occupied masks, side by side: a ray that
+/// crosses a block reads them first, and most of the cells and rows it tests are settled by
+/// them alone.
 #[derive(Clone, Debug, Default)]
+#[repr(C)]
 struct Block {
+    /// Bit `c` is set when a monomer lies in the 3x3x3 neighbourhood of local cell `c`.
+    near: [u64; NEAR_WORDS],
     /// Bit `c` is set when local cell `c` holds a monomer.
     occupied: [u64; NEAR_WORDS],
     /// Occupied cells in the words before each word of `occupied`.
     rank_base: [u16; NEAR_WORDS],
-    /// Bit `c` is set when a monomer lies in the 3x3x3 neighbourhood of local cell `c`.
-    near: [u64; NEAR_WORDS],
     /// Index in `entries` of the first monomer of each occupied cell, in cell order.
     offsets: Vec<u16>,
     entries: Vec<Entry>,
@@ -118,10 +130,13 @@ pub struct GridFull;
 /// A block holding at least `DENSE_FROM` monomers: a direct table of cell starts, read with
 /// one load, at 1 KB per block (a few bytes per monomer at such densities).
 #[derive(Clone, Debug)]
+#[repr(C)]
 struct DenseBlock {
+    near: [u64; NEAR_WORDS],
+    /// Bit `c` is set when local cell `c` holds a monomer.
+    occupied: [u64; NEAR_WORDS],
     /// `entries[starts[c] .. starts[c + 1]]` are the monomers of local cell `c`.
     starts: [u16; CELLS_PER_BLOCK + 1],
-    near: [u64; NEAR_WORDS],
     entries: Vec<Entry>,
 }
 
@@ -167,6 +182,9 @@ pub struct SpatialGrid {
     /// Block coordinates to the block's storage: an index of `blocks`, or of `dense` with
     /// `DENSE_FLAG` set.
     index_of_block: FxHashMap<u64, u32>,
+    /// The same map as a dense array over the blocks' box, for the lookups of compact grids
+    /// (`None` for the others, or once the box grew too sparse).
+    dense_index: Option<DenseBlockIndex>,
     blocks: Vec<Block>,
     dense: Vec<DenseBlock>,
     /// Monomers from which a block switches to the dense layout.
@@ -208,7 +226,7 @@ fn block_corner(block: CellCoord) -> Point {
     Point::new(block[0] as Real, block[1] as Real, block[2] as Real) * BLOCK_SIZE
 }
 
-fn block_of_cell(cell: CellCoord) -> CellCoord {
+pub(crate) fn block_of_cell(cell: CellCoord) -> CellCoord {
     [
         cell[0] >> BLOCK_SHIFT,
         cell[1] >> BLOCK_SHIFT,
@@ -216,7 +234,7 @@ fn block_of_cell(cell: CellCoord) -> CellCoord {
     ]
 }
 
-fn local_index(cell: CellCoord) -> usize {
+pub(crate) fn local_index(cell: CellCoord) -> usize {
     let m = BLOCK_CELLS - 1;
     ((cell[0] & m) | ((cell[1] & m) << BLOCK_SHIFT) | ((cell[2] & m) << (2 * BLOCK_SHIFT))) as usize
 }
@@ -235,6 +253,21 @@ impl BlockCache {
             blocks: [ABSENT; 8],
         }
     }
+
+    /// Records that `block` has storage `storage` (from [`SpatialGrid::block_storage`]), so
+    /// that the queries inside it do not look it up again.
+    #[inline]
+    pub(crate) fn remember(&mut self, block: CellCoord, storage: u32) {
+        let slot = parity_slot(block);
+        self.keys[slot] = block_key(block);
+        self.blocks[slot] = storage;
+    }
+}
+
+/// The slot of a [`BlockCache`] that holds `block`: one per parity class of its coordinates.
+#[inline]
+fn parity_slot(block: CellCoord) -> usize {
+    ((block[0] & 1) | ((block[1] & 1) << 1) | ((block[2] & 1) << 2)) as usize
 }
 
 impl SpatialGrid {
@@ -242,6 +275,7 @@ impl SpatialGrid {
     pub fn new() -> Self {
         Self {
             index_of_block: FxHashMap::default(),
+            dense_index: None,
             blocks: Vec::new(),
             dense: Vec::new(),
             dense_from: DENSE_FROM,
@@ -258,6 +292,7 @@ impl SpatialGrid {
     pub fn new_compact() -> Self {
         Self {
             dense_from: 1,
+            dense_index: Some(DenseBlockIndex::around([0; 3])),
             ..Self::new()
         }
     }
@@ -371,6 +406,10 @@ impl SpatialGrid {
             + self.blocks.capacity() * std::mem::size_of::<Block>()
             + self.dense.capacity() * std::mem::size_of::<DenseBlock>()
             + self.index_of_block.capacity() * (std::mem::size_of::<(u64, u32)>() + 1)
+            + self
+                .dense_index
+                .as_ref()
+                .map_or(0, DenseBlockIndex::memory_bytes)
     }
 
     /// Stores a point and returns its index (insertion order).
@@ -405,6 +444,7 @@ impl SpatialGrid {
             }
             insert_with_little_slack(&mut block.entries, block.starts[c + 1] as usize, entry);
             block.starts[c + 1..].iter_mut().for_each(|s| *s += 1);
+            block.occupied[c / 64] |= 1 << (c % 64);
         } else {
             let block = &mut self.blocks[b as usize];
             block.insert(c, entry);
@@ -420,15 +460,38 @@ impl SpatialGrid {
         Ok(index)
     }
 
+    /// The first of two steps of [`SpatialGrid::prefetch_insert`], made further ahead: asks
+    /// for the block's masks, its cell table from `p`'s cell on and its entry vector's
+    /// header, so that the second step reads them without waiting. A hint only.
+    pub(crate) fn prefetch_insert_early(&self, p: Point) {
+        let cell = cell_of(p);
+        let b = self.lookup(block_of_cell(cell));
+        if b == ABSENT {
+            return;
+        }
+        let c = local_index(cell);
+        if b & DENSE_FLAG != 0 {
+            let block = &self.dense[(b & !DENSE_FLAG) as usize];
+            prefetch_lines(&block.near);
+            prefetch_lines(&block.occupied);
+            prefetch_lines(&block.starts[c..]);
+            prefetch_lines(std::slice::from_ref(&block.entries));
+        } else {
+            let block = &self.blocks[b as usize];
+            prefetch_lines(std::slice::from_ref(block));
+        }
+    }
+
     /// Asks the memory system for what inserting `p` will touch: its block's cell table from
     /// `p`'s cell on and the entries that the insertion shifts. The in-order commit of a batch
     /// calls this a few arrivals ahead, so that its serial insertions do not each wait on
     /// memory in turn. A hint only: it changes nothing.
     pub(crate) fn prefetch_insert(&self, p: Point) {
         let cell = cell_of(p);
-        let Some(&b) = self.index_of_block.get(&block_key(block_of_cell(cell))) else {
+        let b = self.lookup(block_of_cell(cell));
+        if b == ABSENT {
             return;
-        };
+        }
         let c = local_index(cell);
         if b & DENSE_FLAG != 0 {
             let block = &self.dense[(b & !DENSE_FLAG) as usize];
@@ -487,6 +550,7 @@ impl SpatialGrid {
         let dense = DenseBlock {
             starts,
             near: sparse.near,
+            occupied: sparse.occupied,
             entries: std::mem::take(&mut sparse.entries),
         };
         *sparse = Block::default();
@@ -497,7 +561,32 @@ impl SpatialGrid {
         self.dense.push(dense);
         self.index_of_block
             .insert(block_key(block), index | DENSE_FLAG);
+        self.record_storage(block, index | DENSE_FLAG);
         index | DENSE_FLAG
+    }
+
+    /// Keeps the dense index in step with the hash map: `block` has storage `storage`.
+    fn record_storage(&mut self, block: CellCoord, storage: u32) {
+        if let Some(index) = self.dense_index.take() {
+            if index.get(block) == storage {
+                self.dense_index = Some(index);
+            } else {
+                self.dense_index = index.set(block, storage, self.index_of_block.len());
+            }
+        }
+    }
+
+    /// The storage of `block`, or [`ABSENT`].
+    #[inline]
+    fn lookup(&self, block: CellCoord) -> u32 {
+        match &self.dense_index {
+            Some(index) => index.get(block),
+            None => self
+                .index_of_block
+                .get(&block_key(block))
+                .copied()
+                .unwrap_or(ABSENT),
+        }
     }
 
     fn near_mut(&mut self, b: u32) -> &mut [u64; NEAR_WORDS] {
@@ -510,6 +599,13 @@ impl SpatialGrid {
 
     /// The storage index of the block holding `cell`, allocating it on first use.
     fn storage_of(&mut self, cell: CellCoord) -> u32 {
+        // A compact grid's dense index answers for stored blocks without a hash probe.
+        if let Some(index) = &self.dense_index {
+            let b = index.get(block_of_cell(cell));
+            if b != ABSENT {
+                return b;
+            }
+        }
         let next = self.blocks.len();
         let index = *self
             .index_of_block
@@ -523,12 +619,25 @@ impl SpatialGrid {
         if index as usize == next {
             self.blocks.push(Block::default());
         }
+        self.record_storage(block_of_cell(cell), index);
         index
     }
 
-    /// Whether a block is stored (it lies within one cell of a monomer).
-    pub(crate) fn block_is_active(&self, block: CellCoord) -> bool {
-        self.index_of_block.contains_key(&block_key(block))
+    /// The storage of `block`: [`ABSENT`] when it is not stored, i.e. lies farther than one
+    /// cell from every monomer. Pass it to [`BlockCache::remember`] before querying inside.
+    #[inline]
+    pub(crate) fn block_storage(&self, block: CellCoord) -> u32 {
+        self.lookup(block)
+    }
+
+    /// The occupied mask of block storage `b` (not [`ABSENT`]).
+    #[inline]
+    fn occupied(&self, b: u32) -> &[u64; NEAR_WORDS] {
+        if b & DENSE_FLAG != 0 {
+            &self.dense[(b & !DENSE_FLAG) as usize].occupied
+        } else {
+            &self.blocks[b as usize].occupied
+        }
     }
 
     /// The storage index of the block holding `cell`, or `ABSENT`.
@@ -536,10 +645,10 @@ impl SpatialGrid {
     fn block_index(&self, cell: CellCoord, cache: &mut BlockCache) -> u32 {
         let block = block_of_cell(cell);
         let key = block_key(block);
-        let slot = ((block[0] & 1) | ((block[1] & 1) << 1) | ((block[2] & 1) << 2)) as usize;
+        let slot = parity_slot(block);
         if cache.keys[slot] != key {
             cache.keys[slot] = key;
-            cache.blocks[slot] = self.index_of_block.get(&key).copied().unwrap_or(ABSENT);
+            cache.blocks[slot] = self.lookup(block);
         }
         cache.blocks[slot]
     }
@@ -557,6 +666,51 @@ impl SpatialGrid {
         near[bit / 64] & (1 << (bit % 64)) != 0
     }
 
+    /// A copy of the near mask of block storage `b` (not [`ABSENT`]), for a ray that walks
+    /// the cells of that block.
+    #[inline]
+    pub(crate) fn near_mask(&self, b: u32) -> [u64; NEAR_WORDS] {
+        if b & DENSE_FLAG != 0 {
+            self.dense[(b & !DENSE_FLAG) as usize].near
+        } else {
+            self.blocks[b as usize].near
+        }
+    }
+
+    /// [`SpatialGrid::for_each_coarse_in_row`] for a row that lies inside block `block`, of
+    /// storage `b` (not [`ABSENT`]): local cells `middle - 1 ..= middle + 1` of one x-row
+    /// (`1 <= middle % 8 <= 6`). A ray walking that block already knows its storage.
+    #[inline]
+    pub(crate) fn for_each_coarse_in_block_row(
+        &self,
+        b: u32,
+        block: CellCoord,
+        middle: usize,
+        visit: impl FnMut(u32, Point),
+    ) {
+        debug_assert!((1..=6).contains(&(middle % 8)));
+        if self.occupied(b)[middle / 64] & (0b111 << (middle % 64 - 1)) == 0 {
+            return;
+        }
+        self.visit_run(b, block, middle - 1, middle + 2, visit);
+    }
+
+    /// [`SpatialGrid::for_each_coarse_in_cell`] for local cell `c` of block `block`, of
+    /// storage `b` (not [`ABSENT`]).
+    #[inline]
+    pub(crate) fn for_each_coarse_in_block_cell(
+        &self,
+        b: u32,
+        block: CellCoord,
+        c: usize,
+        visit: impl FnMut(u32, Point),
+    ) {
+        if self.occupied(b)[c / 64] & (1 << (c % 64)) == 0 {
+            return;
+        }
+        self.visit_run(b, block, c, c + 1, visit);
+    }
+
     /// Calls `visit(index, coarse)` for every point stored in `cell`, with its coarse centre
     /// (within [`SpatialGrid::coarse_error`] of the exact one, [`SpatialGrid::position`]).
     #[inline]
@@ -568,6 +722,9 @@ impl SpatialGrid {
     ) {
         let block = self.block_index(cell, cache);
         let c = local_index(cell);
+        if block == ABSENT || self.occupied(block)[c / 64] & (1 << (c % 64)) == 0 {
+            return;
+        }
         self.visit_run(block, block_of_cell(cell), c, c + 1, visit);
     }
 
@@ -589,6 +746,10 @@ impl SpatialGrid {
         }
         let block = self.block_index(cell, cache);
         let c = local_index(cell);
+        // The three cells share one word of the occupied mask (x varies fastest in it).
+        if block == ABSENT || self.occupied(block)[c / 64] & (0b111 << (c % 64 - 1)) == 0 {
+            return;
+        }
         self.visit_run(block, block_of_cell(cell), c - 1, c + 2, visit);
     }
 

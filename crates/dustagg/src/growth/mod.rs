@@ -29,6 +29,7 @@
 //! | [`run_file`] | [`RunFile`]: a run written down in TOML, read into [`GrowthParams`] |
 
 mod arrival;
+mod batch_check;
 mod body;
 pub mod brownian;
 mod cca;

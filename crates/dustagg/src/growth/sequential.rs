@@ -19,6 +19,7 @@
 
 pub(crate) use super::arrival::SequentialRun;
 use super::arrival::{arrive, arrive_spinning, Arrival, Placed};
+use super::batch_check::BatchIndex;
 use super::body::Projectile;
 use super::brownian::TargetBound;
 use super::jumps::FreeSpace;
@@ -39,8 +40,13 @@ use std::sync::Mutex;
 
 /// Largest number of arrivals computed speculatively at once.
 const MAX_BATCH: usize = 128;
-/// How many arrivals ahead the in-order commit prefetches the grid memory it will insert into.
+/// How many arrivals ahead the in-order commit prefetches the grid memory it will insert into:
+/// the block's masks and cell table first ([`SpatialGrid::prefetch_insert_early`]), then the
+/// entries the insertion shifts, which are found from the cell table.
+///
+/// [`SpatialGrid::prefetch_insert_early`]: crate::grid::SpatialGrid::prefetch_insert_early
 const PREFETCH_AHEAD: usize = 4;
+const PREFETCH_EARLY: usize = 10;
 /// Brownian arrivals walked speculatively at once, per thread: walks that read the same part of
 /// the target conflict more often in larger batches (each conflict is walked again, one at a
 /// time), and smaller ones leave threads idle at the end of a batch. Counted on DLA of 10^5:
@@ -373,12 +379,16 @@ impl Growing {
             .iter()
             .map(|a| (a.center, a.radius + slack))
             .collect();
+        let index = BatchIndex::new(&speculative);
         let undisturbed: Vec<bool> = arrivals
             .par_iter()
             .enumerate()
-            .map(|(i, a)| a.is_undisturbed_by(&speculative[..i]))
+            .map(|(i, a)| index.undisturbed_before(a, i))
             .collect();
         added.clear();
+        for &(ahead, _) in speculative.iter().take(PREFETCH_EARLY) {
+            self.target.grid().prefetch_insert_early(ahead);
+        }
         // The other workers spin through the serial commit instead of going to sleep, so the
         // next batch does not wait for them to wake (a futex round trip per worker and batch).
         let keep_awake = AtomicBool::new(true);
@@ -393,6 +403,9 @@ impl Growing {
             let mut speculation_holds = true;
             for (n, ((i, arrival), undisturbed)) in (j..).zip(arrivals).zip(undisturbed).enumerate()
             {
+                if let Some(&(ahead, _)) = speculative.get(n + PREFETCH_EARLY) {
+                    self.target.grid().prefetch_insert_early(ahead);
+                }
                 if let Some(&(ahead, _)) = speculative.get(n + PREFETCH_AHEAD) {
                     self.target.grid().prefetch_insert(ahead);
                 }

@@ -12,7 +12,9 @@ use super::{
     ray_sphere::{time_of_approach, time_of_impact},
     BestHit, CastHit,
 };
-use crate::grid::{BlockCache, CellCoord, SpatialGrid, BLOCK_SIZE, CELL_SIZE};
+use crate::grid::{
+    block_of_cell, local_index, BlockCache, CellCoord, SpatialGrid, ABSENT, BLOCK_SIZE, CELL_SIZE,
+};
 use crate::math::{floor_to_i64, Point, Real, Vector, CONTACT_DISTANCE};
 
 /// First contact of a unit sphere starting at `origin` and moving along the unit vector
@@ -213,10 +215,17 @@ fn cast_at<const SEGMENT: bool>(
     let mut entered = t_in;
     loop {
         let exit = blocks.exit();
-        if grid.block_is_active(blocks.cell)
-            && walk_cells(grid, &ray, entered, exit, &mut cache, best)
-        {
-            return;
+        let storage = grid.block_storage(blocks.cell);
+        if storage != ABSENT {
+            cache.remember(blocks.cell, storage);
+            let home = Home {
+                block: blocks.cell,
+                storage,
+                near: grid.near_mask(storage),
+            };
+            if walk_cells(grid, &ray, &home, entered, exit, &mut cache, best) {
+                return;
+            }
         }
         if exit >= best.bound().min(t_out) {
             return;
@@ -316,12 +325,79 @@ impl<const SEGMENT: bool> Ray<SEGMENT> {
     }
 }
 
-/// Walks the cells of one active block from parameter `start` to `block_exit`; returns true
-/// when the best contact is final. Cells whose neighbourhood holds no monomer are skipped; a
-/// cell right after a tested one only adds the 3x3 slab ahead of the step.
+/// The block a ray is walking: its coordinates, storage and near mask. Cells and rows inside
+/// it are tested without looking the block up again.
+struct Home {
+    block: CellCoord,
+    storage: u32,
+    near: [u64; 8],
+}
+
+impl Home {
+    #[inline]
+    fn contains(&self, cell: CellCoord) -> bool {
+        // Axis by axis: comparing the arrays whole goes through memory (a stalled load).
+        let block = block_of_cell(cell);
+        block[0] == self.block[0] && block[1] == self.block[1] && block[2] == self.block[2]
+    }
+}
+
+impl<const SEGMENT: bool> Ray<SEGMENT> {
+    /// [`Ray::test_row`], read from `home` when the row lies inside it.
+    #[inline]
+    fn test_row_from(
+        &self,
+        grid: &SpatialGrid,
+        home: &Home,
+        row: CellCoord,
+        cache: &mut BlockCache,
+        best: &mut BestHit,
+    ) {
+        let x = row[0] & 7;
+        if x != 0 && x != 7 && home.contains(row) {
+            grid.for_each_coarse_in_block_row(
+                home.storage,
+                home.block,
+                local_index(row),
+                |index, coarse| self.offer_coarse(grid, best, index, coarse),
+            );
+        } else {
+            self.test_row(grid, row, cache, best);
+        }
+    }
+
+    /// [`Ray::test_cell`], read from `home` when the cell lies inside it.
+    #[inline]
+    fn test_cell_from(
+        &self,
+        grid: &SpatialGrid,
+        home: &Home,
+        cell: CellCoord,
+        cache: &mut BlockCache,
+        best: &mut BestHit,
+    ) {
+        if home.contains(cell) {
+            grid.for_each_coarse_in_block_cell(
+                home.storage,
+                home.block,
+                local_index(cell),
+                |index, coarse| self.offer_coarse(grid, best, index, coarse),
+            );
+        } else {
+            self.test_cell(grid, cell, cache, best);
+        }
+    }
+}
+
+/// Walks the cells of the active block `home` from parameter `start` to `block_exit`; returns
+/// true when the best contact is final. Cells whose neighbourhood holds no monomer are skipped;
+/// a cell right after a tested one only adds the 3x3 slab ahead of the step. (The walk's first
+/// cell can lie in a neighbouring block by rounding; cells and rows outside `home` are looked
+/// up in the grid.)
 fn walk_cells<const SEGMENT: bool>(
     grid: &SpatialGrid,
     ray: &Ray<SEGMENT>,
+    home: &Home,
     start: Real,
     block_exit: Real,
     cache: &mut BlockCache,
@@ -332,14 +408,19 @@ fn walk_cells<const SEGMENT: bool>(
     let mut previous_tested = false;
     loop {
         let c = walk.cell;
-        let near = grid.cell_is_near(c, cache);
+        let near = if home.contains(c) {
+            let bit = local_index(c);
+            home.near[bit / 64] & (1 << (bit % 64)) != 0
+        } else {
+            grid.cell_is_near(c, cache)
+        };
         match (near, previous_tested, crossed) {
             (false, _, _) => {}
             (true, true, Some(0)) => {
                 let x = c[0] + walk.step[0];
                 for dz in -1..=1 {
                     for dy in -1..=1 {
-                        ray.test_cell(grid, [x, c[1] + dy, c[2] + dz], cache, best);
+                        ray.test_cell_from(grid, home, [x, c[1] + dy, c[2] + dz], cache, best);
                     }
                 }
             }
@@ -349,13 +430,13 @@ fn walk_cells<const SEGMENT: bool>(
                 row[axis] += walk.step[axis];
                 for d in -1..=1 {
                     row[other] = c[other] + d;
-                    ray.test_row(grid, row, cache, best);
+                    ray.test_row_from(grid, home, row, cache, best);
                 }
             }
             (true, _, _) => {
                 for dz in -1..=1 {
                     for dy in -1..=1 {
-                        ray.test_row(grid, [c[0], c[1] + dy, c[2] + dz], cache, best);
+                        ray.test_row_from(grid, home, [c[0], c[1] + dy, c[2] + dz], cache, best);
                     }
                 }
             }
