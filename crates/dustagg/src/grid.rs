@@ -185,6 +185,8 @@ pub struct SpatialGrid {
     /// The same map as a dense array over the blocks' box, for the lookups of compact grids
     /// (`None` for the others, or once the box grew too sparse).
     dense_index: Option<DenseBlockIndex>,
+    /// Whether the grid keeps `dense_index` (from its first block on).
+    index_densely: bool,
     blocks: Vec<Block>,
     dense: Vec<DenseBlock>,
     /// Monomers from which a block switches to the dense layout.
@@ -276,6 +278,7 @@ impl SpatialGrid {
         Self {
             index_of_block: FxHashMap::default(),
             dense_index: None,
+            index_densely: false,
             blocks: Vec::new(),
             dense: Vec::new(),
             dense_from: DENSE_FROM,
@@ -292,7 +295,7 @@ impl SpatialGrid {
     pub fn new_compact() -> Self {
         Self {
             dense_from: 1,
-            dense_index: Some(DenseBlockIndex::around([0; 3])),
+            index_densely: true,
             ..Self::new()
         }
     }
@@ -567,6 +570,9 @@ impl SpatialGrid {
 
     /// Keeps the dense index in step with the hash map: `block` has storage `storage`.
     fn record_storage(&mut self, block: CellCoord, storage: u32) {
+        if self.index_densely && self.index_of_block.len() == 1 && self.dense_index.is_none() {
+            self.dense_index = Some(DenseBlockIndex::around(block));
+        }
         if let Some(index) = self.dense_index.take() {
             if index.get(block) == storage {
                 self.dense_index = Some(index);

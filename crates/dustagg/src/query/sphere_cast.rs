@@ -476,6 +476,51 @@ mod tests {
         assert_eq!(sphere_cast(&grid, Point::ZERO, -Vector::X, 100.0), None);
     }
 
+    /// The layout of compact targets (every block dense, blocks found through the dense
+    /// index) gives the casts of a scan: balls of non-overlapping unit spheres like a BPCA
+    /// target, near the origin and far from it (where the index box is rebuilt as it grows),
+    /// and a second cloud far away that makes the box too sparse to keep.
+    #[test]
+    fn compact_grids_agree_with_brute_force() {
+        for case in 0..40u64 {
+            let mut rng = event_stream(case, StreamKind::Analysis, 5);
+            // Balls wider than the index's first box (16 blocks, 272 r0) make it grow.
+            let scale = rng.random_range(5.0..400.0);
+            let shift = if case % 2 == 0 {
+                Point::ZERO
+            } else {
+                random_unit_vector(&mut rng) * rng.random_range(100.0..1e5)
+            };
+            let mut grid = SpatialGrid::new_compact();
+            let mut points: Vec<Point> = Vec::new();
+            for k in 0..3000 {
+                let far = case % 5 == 0 && k % 7 == 0;
+                let center = if far {
+                    shift + Point::splat(5e4)
+                } else {
+                    shift
+                };
+                let p = center + random_unit_vector(&mut rng) * scale * rng.random::<f64>().cbrt();
+                if !grid.any_closer_than(p, 2.0) {
+                    grid.insert(p);
+                    points.push(p);
+                }
+            }
+            assert_eq!(grid.positions(), &points[..]);
+            for _ in 0..60 {
+                let direction = random_unit_vector(&mut rng);
+                let aim = points[rng.random_range(0..points.len())];
+                let origin = aim - direction * (scale * 2.0) + random_unit_vector(&mut rng);
+                let max = rng.random_range(0.0..6.0 * scale);
+                assert_eq!(
+                    sphere_cast(&grid, origin, direction, max),
+                    sphere_cast_brute_force(&points, origin, direction, max),
+                    "case {case}"
+                );
+            }
+        }
+    }
+
     #[test]
     fn agrees_with_brute_force_on_random_clouds() {
         for case in 0..200u64 {
