@@ -18,9 +18,11 @@
 //! well as the hash map, one load instead of a probe of a table that outgrows the caches.
 
 use crate::math::{floor_to_i64, Point, Real};
+use block::{insert_with_little_slack, Block, DenseBlock, Entry};
 use dense_index::DenseBlockIndex;
 use rustc_hash::FxHashMap;
 
+mod block;
 mod dense_index;
 
 /// Edge length of a grid cell, in units of `r0`.
@@ -43,17 +45,6 @@ pub(crate) const ABSENT: u32 = u32::MAX;
 /// Integer coordinates of a cell or block.
 pub(crate) type CellCoord = [i64; 3];
 
-/// A monomer as a block stores it: its index, and its centre relative to the block's lower
-/// corner in single precision. The offset locates the monomer within [`COARSE_ERROR`], enough
-/// to reject almost every candidate of a query without reading its exact centre, which lives
-/// in the grid's insertion-ordered array; 16 bytes instead of 32, so a query reads half the
-/// memory and the finished run hands its positions over without a copy.
-#[derive(Clone, Copy, Debug)]
-struct Entry {
-    offset: [f32; 3],
-    index: u32,
-}
-
 /// Bound on the distance between a monomer's exact centre and its coarse one (block corner plus
 /// single-precision offset) near the origin. An offset is below one block edge (17 r0), where
 /// single precision resolves 2^-24 x 17 = 1e-6 r0 per axis; the bound is 100 times that. Far
@@ -61,95 +52,10 @@ struct Entry {
 /// [`SpatialGrid::coarse_error`].
 const COARSE_ERROR: Real = 1e-4;
 
-/// The monomers of one block, sorted by cell. Cell runs are found from a bitmask of occupied
-/// cells and the start of each occupied cell, so a sparse block costs memory for the cells it
-/// uses only (about 200 bytes plus 2 per occupied cell).
-///
-/// Both kinds of block begin with their near and occupied masks, side by side: a ray that
-/// crosses a block reads them first, and most of the cells and rows it tests are settled by
-/// them alone.
-#[derive(Clone, Debug, Default)]
-#[repr(C)]
-struct Block {
-    /// Bit `c` is set when a monomer lies in the 3x3x3 neighbourhood of local cell `c`.
-    near: [u64; NEAR_WORDS],
-    /// Bit `c` is set when local cell `c` holds a monomer.
-    occupied: [u64; NEAR_WORDS],
-    /// Occupied cells in the words before each word of `occupied`.
-    rank_base: [u16; NEAR_WORDS],
-    /// Index in `entries` of the first monomer of each occupied cell, in cell order.
-    offsets: Vec<u16>,
-    entries: Vec<Entry>,
-}
-
-impl Block {
-    /// Occupied cells before local cell `c`.
-    #[inline]
-    fn rank(&self, c: usize) -> usize {
-        let (word, bit) = (c / 64, c % 64);
-        self.rank_base[word] as usize
-            + (self.occupied[word] & ((1u64 << bit) - 1)).count_ones() as usize
-    }
-
-    /// Index in `entries` where the monomers of cells `>= c` begin (`c` may be one past the
-    /// last cell).
-    #[inline]
-    fn start(&self, c: usize) -> usize {
-        if c >= CELLS_PER_BLOCK {
-            return self.entries.len();
-        }
-        self.offsets
-            .get(self.rank(c))
-            .map_or(self.entries.len(), |&o| o as usize)
-    }
-
-    /// Inserts an entry at the end of local cell `c`'s run.
-    fn insert(&mut self, c: usize, entry: Entry) {
-        let rank = self.rank(c);
-        let (word, bit) = (c / 64, c % 64);
-        if self.occupied[word] & (1 << bit) == 0 {
-            let start = self.start(c) as u16;
-            self.offsets.insert(rank, start);
-            self.occupied[word] |= 1 << bit;
-            self.rank_base[word + 1..].iter_mut().for_each(|r| *r += 1);
-        }
-        let end = self
-            .offsets
-            .get(rank + 1)
-            .map_or(self.entries.len(), |&o| o as usize);
-        insert_with_little_slack(&mut self.entries, end, entry);
-        self.offsets[rank + 1..].iter_mut().for_each(|o| *o += 1);
-    }
-}
-
 /// The grid cannot take another point.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
 #[error("too many monomers in one place for the spatial grid (over 65535 within 17 r0, or over 2^32 - 1 in all): the positions overlap heavily")]
 pub struct GridFull;
-
-/// A block holding at least `DENSE_FROM` monomers: a direct table of cell starts, read with
-/// one load, at 1 KB per block (a few bytes per monomer at such densities).
-#[derive(Clone, Debug)]
-#[repr(C)]
-struct DenseBlock {
-    near: [u64; NEAR_WORDS],
-    /// Bit `c` is set when local cell `c` holds a monomer.
-    occupied: [u64; NEAR_WORDS],
-    /// `entries[starts[c] .. starts[c + 1]]` are the monomers of local cell `c`.
-    starts: [u16; CELLS_PER_BLOCK + 1],
-    entries: Vec<Entry>,
-}
-
-/// Inserts `entry` at `at`, growing a full vector by an eighth (at least 8 entries) rather
-/// than doubling it: a block's entries are most of the grid's memory, and doubling leaves a
-/// quarter of them unused on average. Inserting already shifts the block's tail, so the more
-/// frequent reallocations cost little.
-fn insert_with_little_slack(entries: &mut Vec<Entry>, at: usize, entry: Entry) {
-    if entries.len() == entries.capacity() {
-        entries.reserve_exact((entries.len() / 8).max(8));
-    }
-    entries.insert(at, entry);
-}
 
 /// Prefetches every cache line of `items` (a hint; x86-64 only).
 #[inline]
@@ -850,88 +756,4 @@ impl SpatialGrid {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn insertion_and_neighbour_queries() {
-        let points = [
-            Point::new(0.0, 0.0, 0.0),
-            Point::new(2.0, 0.0, 0.0),
-            Point::new(-30.0, 5.0, 1.0),
-            Point::new(1e6, -1e6, 3.0),
-        ];
-        let grid = SpatialGrid::from_points(&points);
-        assert_eq!(grid.len(), 4);
-        assert_eq!(grid.positions_in_order(), points.to_vec());
-        for (i, p) in points.iter().enumerate() {
-            assert_eq!(grid.nearest_within(*p, 0.5), Some((i as u32, 0.0)));
-        }
-        let mut found = Vec::new();
-        grid.for_each_within(Point::new(1.0, 0.0, 0.0), 1.0, |i, _| found.push(i));
-        found.sort();
-        assert_eq!(found, vec![0, 1]);
-        assert!(grid.any_closer_than(Point::new(1.0, 0.0, 0.0), 1.01));
-        assert!(!grid.any_closer_than(Point::new(1.0, 0.0, 0.0), 1.0));
-        assert_eq!(
-            grid.bounds(),
-            Some((Point::new(-30.0, -1e6, 0.0), Point::new(1e6, 5.0, 3.0)))
-        );
-    }
-
-    #[test]
-    fn negative_coordinates_map_to_their_own_cells() {
-        assert_eq!(cell_of(Point::new(-0.1, -2.125, -2.2)), [-1, -1, -2]);
-        assert_eq!(block_of_cell([-1, -8, -9]), [-1, -1, -2]);
-        assert_eq!(local_index([-1, 0, 0]), 7);
-    }
-
-    /// The coarse test never drops a point the exact one keeps: clouds near the origin and
-    /// as far as 1e12 r0 (where coordinates wrap and blocks alias), with query radii that put
-    /// points exactly on the sphere, against a scan of every point.
-    #[test]
-    fn within_queries_agree_with_a_scan_near_and_far_from_the_origin() {
-        use crate::math::random_unit_vector;
-        use crate::rng::{event_stream, StreamKind};
-        use rand::RngExt;
-        for (case, shift) in [0.0, 1e3, 1e6, 3.4e7, 1e9, 1e12].into_iter().enumerate() {
-            let mut rng = event_stream(case as u64, StreamKind::Analysis, 7);
-            let origin = random_unit_vector(&mut rng) * shift;
-            let points: Vec<Point> = (0..400)
-                .map(|_| origin + random_unit_vector(&mut rng) * 40.0 * rng.random::<f64>())
-                .collect();
-            let grid = SpatialGrid::from_points(&points);
-            assert_eq!(grid.positions(), &points[..]);
-            for k in 0..200 {
-                let center = points[k % points.len()]
-                    + random_unit_vector(&mut rng) * rng.random_range(0.0..3.0);
-                // Every fourth query puts a point exactly on the boundary.
-                let radius = if k % 4 == 0 {
-                    (points[(k * 7) % points.len()] - center).length()
-                } else {
-                    rng.random_range(0.0..6.0)
-                };
-                let mut found = Vec::new();
-                grid.for_each_within(center, radius, |i, p| {
-                    assert_eq!(p, points[i as usize]);
-                    found.push(i);
-                });
-                found.sort_unstable();
-                let expected: Vec<u32> = (0..points.len() as u32)
-                    .filter(|&i| (points[i as usize] - center).length_squared() <= radius * radius)
-                    .collect();
-                assert_eq!(found, expected, "shift {shift}, query {k}");
-            }
-        }
-    }
-
-    #[test]
-    fn positions_come_back_in_insertion_order_without_a_copy() {
-        let points = [Point::new(3.0, 1.0, -2.0), Point::new(-40.0, 0.5, 9.0)];
-        let grid = SpatialGrid::from_points(&points);
-        let before = grid.positions().as_ptr();
-        let positions = grid.into_positions();
-        assert_eq!(positions, points.to_vec());
-        assert_eq!(positions.as_ptr(), before);
-    }
-}
+mod tests;

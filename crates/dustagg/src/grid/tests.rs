@@ -1,0 +1,83 @@
+use super::*;
+
+#[test]
+fn insertion_and_neighbour_queries() {
+    let points = [
+        Point::new(0.0, 0.0, 0.0),
+        Point::new(2.0, 0.0, 0.0),
+        Point::new(-30.0, 5.0, 1.0),
+        Point::new(1e6, -1e6, 3.0),
+    ];
+    let grid = SpatialGrid::from_points(&points);
+    assert_eq!(grid.len(), 4);
+    assert_eq!(grid.positions_in_order(), points.to_vec());
+    for (i, p) in points.iter().enumerate() {
+        assert_eq!(grid.nearest_within(*p, 0.5), Some((i as u32, 0.0)));
+    }
+    let mut found = Vec::new();
+    grid.for_each_within(Point::new(1.0, 0.0, 0.0), 1.0, |i, _| found.push(i));
+    found.sort();
+    assert_eq!(found, vec![0, 1]);
+    assert!(grid.any_closer_than(Point::new(1.0, 0.0, 0.0), 1.01));
+    assert!(!grid.any_closer_than(Point::new(1.0, 0.0, 0.0), 1.0));
+    assert_eq!(
+        grid.bounds(),
+        Some((Point::new(-30.0, -1e6, 0.0), Point::new(1e6, 5.0, 3.0)))
+    );
+}
+
+#[test]
+fn negative_coordinates_map_to_their_own_cells() {
+    assert_eq!(cell_of(Point::new(-0.1, -2.125, -2.2)), [-1, -1, -2]);
+    assert_eq!(block_of_cell([-1, -8, -9]), [-1, -1, -2]);
+    assert_eq!(local_index([-1, 0, 0]), 7);
+}
+
+/// The coarse test never drops a point the exact one keeps: clouds near the origin and
+/// as far as 1e12 r0 (where coordinates wrap and blocks alias), with query radii that put
+/// points exactly on the sphere, against a scan of every point.
+#[test]
+fn within_queries_agree_with_a_scan_near_and_far_from_the_origin() {
+    use crate::math::random_unit_vector;
+    use crate::rng::{event_stream, StreamKind};
+    use rand::RngExt;
+    for (case, shift) in [0.0, 1e3, 1e6, 3.4e7, 1e9, 1e12].into_iter().enumerate() {
+        let mut rng = event_stream(case as u64, StreamKind::Analysis, 7);
+        let origin = random_unit_vector(&mut rng) * shift;
+        let points: Vec<Point> = (0..400)
+            .map(|_| origin + random_unit_vector(&mut rng) * 40.0 * rng.random::<f64>())
+            .collect();
+        let grid = SpatialGrid::from_points(&points);
+        assert_eq!(grid.positions(), &points[..]);
+        for k in 0..200 {
+            let center = points[k % points.len()]
+                + random_unit_vector(&mut rng) * rng.random_range(0.0..3.0);
+            // Every fourth query puts a point exactly on the boundary.
+            let radius = if k % 4 == 0 {
+                (points[(k * 7) % points.len()] - center).length()
+            } else {
+                rng.random_range(0.0..6.0)
+            };
+            let mut found = Vec::new();
+            grid.for_each_within(center, radius, |i, p| {
+                assert_eq!(p, points[i as usize]);
+                found.push(i);
+            });
+            found.sort_unstable();
+            let expected: Vec<u32> = (0..points.len() as u32)
+                .filter(|&i| (points[i as usize] - center).length_squared() <= radius * radius)
+                .collect();
+            assert_eq!(found, expected, "shift {shift}, query {k}");
+        }
+    }
+}
+
+#[test]
+fn positions_come_back_in_insertion_order_without_a_copy() {
+    let points = [Point::new(3.0, 1.0, -2.0), Point::new(-40.0, 0.5, 9.0)];
+    let grid = SpatialGrid::from_points(&points);
+    let before = grid.positions().as_ptr();
+    let positions = grid.into_positions();
+    assert_eq!(positions, points.to_vec());
+    assert_eq!(positions.as_ptr(), before);
+}
