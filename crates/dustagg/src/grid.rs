@@ -369,16 +369,22 @@ impl SpatialGrid {
         Ok(index)
     }
 
+    /// The storage of the block holding `p` and `p`'s local cell in it, if that block is
+    /// stored.
+    #[inline]
+    fn stored_cell_of(&self, p: Point) -> Option<(u32, usize)> {
+        let cell = cell_of(p);
+        let b = self.block_storage(block_of_cell(cell));
+        (b != ABSENT).then(|| (b, local_index(cell)))
+    }
+
     /// The first of two steps of [`SpatialGrid::prefetch_insert`], made further ahead: asks
     /// for the block's masks, its cell table from `p`'s cell on and its entry vector's
     /// header, so that the second step reads them without waiting. A hint only.
     pub(crate) fn prefetch_insert_early(&self, p: Point) {
-        let cell = cell_of(p);
-        let b = self.lookup(block_of_cell(cell));
-        if b == ABSENT {
+        let Some((b, c)) = self.stored_cell_of(p) else {
             return;
-        }
-        let c = local_index(cell);
+        };
         if b & DENSE_FLAG != 0 {
             let block = &self.dense[(b & !DENSE_FLAG) as usize];
             prefetch_lines(&block.near);
@@ -396,12 +402,9 @@ impl SpatialGrid {
     /// calls this a few arrivals ahead, so that its serial insertions do not each wait on
     /// memory in turn. A hint only: it changes nothing.
     pub(crate) fn prefetch_insert(&self, p: Point) {
-        let cell = cell_of(p);
-        let b = self.lookup(block_of_cell(cell));
-        if b == ABSENT {
+        let Some((b, c)) = self.stored_cell_of(p) else {
             return;
-        }
-        let c = local_index(cell);
+        };
         if b & DENSE_FLAG != 0 {
             let block = &self.dense[(b & !DENSE_FLAG) as usize];
             prefetch_lines(&block.starts[c..]);
@@ -488,9 +491,10 @@ impl SpatialGrid {
         }
     }
 
-    /// The storage of `block`, or [`ABSENT`].
+    /// The storage of `block`: [`ABSENT`] when it is not stored, i.e. lies farther than one
+    /// cell from every monomer. Pass it to [`BlockCache::remember`] before querying inside.
     #[inline]
-    fn lookup(&self, block: CellCoord) -> u32 {
+    pub(crate) fn block_storage(&self, block: CellCoord) -> u32 {
         match &self.dense_index {
             Some(index) => index.get(block),
             None => self
@@ -535,13 +539,6 @@ impl SpatialGrid {
         index
     }
 
-    /// The storage of `block`: [`ABSENT`] when it is not stored, i.e. lies farther than one
-    /// cell from every monomer. Pass it to [`BlockCache::remember`] before querying inside.
-    #[inline]
-    pub(crate) fn block_storage(&self, block: CellCoord) -> u32 {
-        self.lookup(block)
-    }
-
     /// The occupied mask of block storage `b` (not [`ABSENT`]).
     #[inline]
     fn occupied(&self, b: u32) -> &[u64; NEAR_WORDS] {
@@ -560,7 +557,7 @@ impl SpatialGrid {
         let slot = parity_slot(block);
         if cache.keys[slot] != key {
             cache.keys[slot] = key;
-            cache.blocks[slot] = self.lookup(block);
+            cache.blocks[slot] = self.block_storage(block);
         }
         cache.blocks[slot]
     }
