@@ -2,10 +2,15 @@
 //! target, searched in the target's rotating frame so that a step moves the projectile only
 //! (O(N_p) at most), never the target (the paper's bottleneck, `ch2-methods`).
 //!
-//! Each projectile member keeps a time before which it cannot touch the target; a priority
-//! queue takes the member with the earliest such time, which is where the search stands, and
-//! measures it again. Two bounds give that time:
+//! Each projectile member keeps a time before which it cannot touch the target; measuring
+//! it again moves that time on. A member's measurements depend on that member alone, so the
+//! first contact is the earliest (time, member) over all of them, whatever order they are
+//! measured in: the members are advanced window by window of the time line (see
+//! [`rotating_cast_until`]). Three bounds give the times:
 //!
+//! - *Entry and exit.* A member at body distance `a` from the projectile's centre cannot touch
+//!   while that centre is farther than `R_t + 2 + a` from the target's, which happens on a
+//!   straight line (the target's spin turns about its centre).
 //! - *Swept chords.* In the target frame a member moves on a curve whose acceleration is at
 //!   most `A` (below), so over an interval `dt` it stays within `A dt^2 / 8` of the chord
 //!   between its end points. With `dt` chosen so that this is at most `SWEEP_SLACK`, the chord
@@ -15,19 +20,26 @@
 //! - *Conservative advancement* (Mirtich 1996) near contact: no point of the projectile moves
 //!   faster than `V = |v| + |w_p| R_p + |w_t| (D + R_p)` in the target frame while its centre is
 //!   within `D = R_t + R_p + 2` of the target's, so a member at gap `g` (centre distance minus
-//!   2) cannot touch before `t + g / V`.
+//!   2) cannot touch before `t + g / V`. A member's own bound, from its body distance (and near
+//!   contact its distance from the target's centre), replaces `V` where it is smaller. Near contact the
+//!   target's centres about the member are kept ([`NearCentres`]), so the repeated measurements
+//!   of one approach read them once.
 //!
 //! The search stops when a member's gap is below `tolerance`: the sticking pair is at
 //! `2 + tolerance` at most, and since every bound is a lower bound, no pair is ever closer
 //! than 2 and no earlier contact is skipped.
 
+mod lattice;
+mod near_centres;
+
 use super::sphere_cast::segment_cast;
 use crate::grid::{SpatialGrid, CELL_SIZE};
 use crate::math::{Point, Real, Rotation, CONTACT_DISTANCE};
 use crate::motion::RigidMotion;
+use lattice::LatticePlacements;
+use near_centres::NearCentres;
 use rayon::prelude::*;
-use std::cmp::{Ordering, Reverse};
-use std::collections::BinaryHeap;
+use std::cmp::Ordering;
 
 /// Largest distance of a member's path from its chord over one sweep interval.
 const SWEEP_SLACK: Real = 0.1;
@@ -35,8 +47,13 @@ const _: () = assert!(CONTACT_DISTANCE + SWEEP_SLACK <= CELL_SIZE);
 /// Member measurements after which a trajectory that has not touched is given up as a miss
 /// (only a trajectory that grazes the target for ever could take that many).
 const MAX_STEPS: u64 = 20_000_000;
-/// Projectiles at least this large measure their first bounds in parallel.
+/// Sweep intervals in one window of the search (see [`rotating_cast_until`]): long enough that
+/// the members' loops run long, short enough that few measurements go past the contact.
+const WINDOW_INTERVALS: Real = 16.0;
+/// Projectiles at least this large advance their members in parallel, in chunks of
+/// `CHUNK_MEMBERS`.
 const PARALLEL_MEMBERS: usize = 2048;
+const CHUNK_MEMBERS: usize = 512;
 
 /// The first contact found by [`rotating_cast`].
 #[derive(Clone, Debug, PartialEq)]
@@ -105,9 +122,11 @@ enum Measured {
     Touching,
     /// Cannot touch before this time.
     SafeUntil(Real),
+    /// Swept freely to the lattice point `end`, where it is at `position` (grid coordinates).
+    Swept { end: Real, position: Point },
 }
 
-/// A member's safe time in the priority queue: earliest first, ties by member index.
+/// A member's place in the search: earliest first, ties by member index.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Pending {
     time: Real,
@@ -130,6 +149,33 @@ impl Ord for Pending {
     }
 }
 
+/// The earlier of two contacts, if any.
+fn earlier(a: Option<Pending>, b: Option<Pending>) -> Option<Pending> {
+    match (a, b) {
+        (Some(a), Some(b)) => Some(a.min(b)),
+        (a, b) => a.or(b),
+    }
+}
+
+/// One projectile member and where its search stands.
+#[derive(Clone, Copy, Debug)]
+struct Member {
+    /// Body coordinates.
+    q: Point,
+    /// `|q|`.
+    arm: Real,
+    /// Speed bound of this member while the search lasts: `|v| + |w_p| arm + |w_t| (reach +
+    /// arm)`, since it stays within `arm` of the projectile's centre.
+    speed: Real,
+    /// Next time to measure it.
+    time: Real,
+    /// Its position at `time` when the last measurement swept to there.
+    known: Option<Point>,
+    /// After this time it cannot touch: its distance from the target's centre is at least
+    /// the centre's, less `arm`, and the centre is then farther than `R_t + 2 + arm`.
+    last: Real,
+}
+
 /// One rotating search: the target, the projectile and its motion.
 struct Search<'a> {
     grid: &'a SpatialGrid,
@@ -144,32 +190,39 @@ struct Search<'a> {
 }
 
 /// The projectile's orientation and offset at a time (see [`RigidMotion::transform`]).
-type Placement = (Rotation, Point);
+pub(super) type Placement = (Rotation, Point);
 
 impl Search<'_> {
     /// End of the sweep interval that starts at `t`: the next point of the lattice
-    /// `t0 + k interval`, so that members sweeping freely share their end times and the
-    /// placements there are computed once.
-    fn sweep_end(&self, t: Real) -> Real {
+    /// `t0 + k interval`, with its `k`, so that members sweeping freely share their end times
+    /// and the placements there are computed once. At `t_out` there is no `k`.
+    fn sweep_end(&self, t: Real) -> (Real, Option<Real>) {
         let interval = self.bounds.interval;
         let mut k = ((t - self.t0) / interval).floor() + 1.0;
         if self.t0 + k * interval <= t {
             k += 1.0;
         }
-        (self.t0 + k * interval).min(self.t_out)
+        let end = self.t0 + k * interval;
+        if end < self.t_out {
+            (end, Some(k))
+        } else {
+            (self.t_out, None)
+        }
     }
 
-    /// Measures body point `q` at time `t`; `placement(t)` gives the motion's transform.
+    /// Measures `member` at its time.
     fn measure(
         &self,
-        q: Point,
-        t: Real,
-        placement: &mut impl FnMut(Real) -> Placement,
+        member: &Member,
+        placements: &mut LatticePlacements,
+        near: &mut NearCentres,
     ) -> Measured {
-        let speed = self.bounds.speed;
+        let (q, t, speed) = (member.q, member.time, member.speed);
         let place = |(rotation, offset): Placement| rotation * q + offset + self.center;
-        let y = place(placement(t));
-        let end = self.sweep_end(t);
+        let y = member
+            .known
+            .unwrap_or_else(|| place(placements.motion.transform(t)));
+        let (end, lattice) = self.sweep_end(t);
         let outside = (y - self.center).length() - self.radius - CONTACT_DISTANCE;
         if outside > 0.0 && (end <= t || outside >= speed * (end - t)) {
             // The member cannot reach the target's sphere within the interval; `t_out` ends
@@ -179,8 +232,15 @@ impl Search<'_> {
             }
             return Measured::SafeUntil(t + outside / speed);
         }
-        if end > t {
-            let chord = place(placement(end)) - y;
+        // A member known to be within `2 + SWEEP_SLACK` of a centre needs no sweep: the
+        // segment cast would hit at its start.
+        let known_near = near.nearest(y);
+        if end > t && !matches!(known_near, Some(Some(_))) {
+            let at_end = place(match lattice {
+                Some(k) => placements.lattice_point(k, end),
+                None => placements.search_end(end),
+            });
+            let chord = at_end - y;
             let length = chord.length();
             if length > 0.0 {
                 match segment_cast(
@@ -190,7 +250,12 @@ impl Search<'_> {
                     length,
                     CONTACT_DISTANCE + SWEEP_SLACK,
                 ) {
-                    None => return Measured::SafeUntil(end),
+                    None => {
+                        return Measured::Swept {
+                            end,
+                            position: at_end,
+                        }
+                    }
                     Some(hit) if hit.time_of_impact > 0.0 => {
                         // The start is farther than 2 + SWEEP_SLACK from every centre.
                         let swept = t + (end - t) * (hit.time_of_impact / length);
@@ -200,41 +265,69 @@ impl Search<'_> {
                 }
             }
         }
-        let gap = self
-            .grid
-            .nearest_within(y, CONTACT_DISTANCE + SWEEP_SLACK)
-            .map_or(SWEEP_SLACK, |(_, distance)| distance - CONTACT_DISTANCE);
+        let nearest = match known_near {
+            Some(nearest) => nearest,
+            None => near.refill(self.grid, y),
+        };
+        let gap = nearest.map_or(SWEEP_SLACK, |distance| distance - CONTACT_DISTANCE);
         if gap <= self.tolerance {
             Measured::Touching
         } else {
             // While the member moves less than `gap` it stays within `|y - c| + gap` of the
             // target's centre, so at most this fast; it cannot close the gap sooner.
             let lever = (y - self.center).length() + gap;
-            let member_speed = self.bounds.member_speed(q.length(), lever);
+            let member_speed = self.bounds.member_speed(member.arm, lever);
             Measured::SafeUntil(t + gap / member_speed)
         }
     }
-}
 
-/// Placements already computed, by the bits of their time; cleared when it grows large
-/// (the times of conservative-advancement steps rarely repeat).
-struct PlacementCache<'a> {
-    motion: &'a RigidMotion,
-    known: rustc_hash::FxHashMap<u64, Placement>,
-}
-
-impl PlacementCache<'_> {
-    const MAX_ENTRIES: usize = 4096;
-
-    fn get(&mut self, t: Real) -> Placement {
-        if self.known.len() >= Self::MAX_ENTRIES {
-            self.known.clear();
+    /// Advances the `members` (the first is member `first`) up to `limit`, none past
+    /// `earliest`, the earliest contact (time, member) known. Returns the earliest contact
+    /// found among them and the measurements taken; stops at `budget` of them.
+    fn advance(
+        &self,
+        members: &mut [Member],
+        first: usize,
+        limit: Real,
+        mut earliest: Option<Pending>,
+        placements: &mut LatticePlacements,
+        budget: u64,
+    ) -> (Option<Pending>, u64) {
+        let mut found = None;
+        let mut steps = 0;
+        let mut near = NearCentres::empty();
+        for (j, member) in members.iter_mut().enumerate() {
+            let index = (first + j) as u32;
+            let limit = limit.min(member.last);
+            while member.time <= limit
+                && earliest.is_none_or(|e| {
+                    (Pending {
+                        time: member.time,
+                        member: index,
+                    }) < e
+                })
+            {
+                if steps >= budget {
+                    return (found, steps);
+                }
+                steps += 1;
+                match self.measure(member, placements, &mut near) {
+                    Measured::Touching => {
+                        let contact = Pending {
+                            time: member.time,
+                            member: index,
+                        };
+                        (earliest, found) = (Some(contact), Some(contact));
+                        break;
+                    }
+                    Measured::SafeUntil(next) => (member.time, member.known) = (next, None),
+                    Measured::Swept { end, position } => {
+                        (member.time, member.known) = (end, Some(position))
+                    }
+                }
+            }
         }
-        let motion = self.motion;
-        *self
-            .known
-            .entry(t.to_bits())
-            .or_insert_with(|| motion.transform(t))
+        (found, steps)
     }
 }
 
@@ -282,6 +375,13 @@ pub struct RotatingBody<'a> {
 
 /// [`rotating_cast`] over the times `0 ..= max_time` only: one straight, spinning step of a
 /// Brownian walk.
+///
+/// Each member's measurements depend on that member alone, so the first contact is the
+/// earliest (time, member) over the members' own sequences of measurements. The members are
+/// advanced in windows of the time line, each in turn up to the window's end and none past
+/// the earliest contact found so far; after the first window with a contact, that contact is
+/// the earliest. Large projectiles advance their members in chunks on all cores; the result
+/// does not depend on how.
 pub fn rotating_cast_until(
     grid: &SpatialGrid,
     target_center: Point,
@@ -290,6 +390,21 @@ pub fn rotating_cast_until(
     motion: &RigidMotion,
     max_time: Real,
     tolerance: Real,
+) -> Option<RotatingHit> {
+    let chunk = (body.members.len() >= PARALLEL_MEMBERS).then_some(CHUNK_MEMBERS);
+    let target = (target_center, target_radius);
+    rotating_cast_in_chunks(grid, target, body, motion, max_time, tolerance, chunk)
+}
+
+/// [`rotating_cast_until`], the members advanced in parallel chunks of `chunk` if given.
+fn rotating_cast_in_chunks(
+    grid: &SpatialGrid,
+    (target_center, target_radius): (Point, Real),
+    body: RotatingBody,
+    motion: &RigidMotion,
+    max_time: Real,
+    tolerance: Real,
+    chunk: Option<usize>,
 ) -> Option<RotatingHit> {
     let (members, projectile_radius) = (body.members, body.radius);
     let reach = target_radius + projectile_radius + CONTACT_DISTANCE;
@@ -312,67 +427,76 @@ pub fn rotating_cast_until(
         t_out,
         tolerance,
     };
-    // Every member starts at t0 and sweeps to the same first lattice time.
-    let first_end = search.sweep_end(t0);
-    let (at_start, at_first_end) = (motion.transform(t0), motion.transform(first_end));
-    let first = |(j, q): (usize, &Point)| {
-        let mut placement = |t: Real| match t {
-            t if t == t0 => at_start,
-            t if t == first_end => at_first_end,
-            t => motion.transform(t),
-        };
-        let time = match search.measure(*q, t0, &mut placement) {
-            Measured::Touching => t0,
-            Measured::SafeUntil(time) => time,
-        };
-        Reverse(Pending {
-            time,
-            member: j as u32,
+    // A member cannot touch while the projectile's centre is farther than `R_t + 2 + |q|`
+    // from the target's (rotations about that centre keep distances from it).
+    let mut state: Vec<Member> = members
+        .iter()
+        .map(|&q| {
+            let arm = q.length();
+            let (time, last) = match sphere_crossing(motion, target_radius + CONTACT_DISTANCE + arm)
+            {
+                Some((enter, leave)) => (enter.max(t0), leave.min(t_out)),
+                None => (Real::INFINITY, Real::NEG_INFINITY),
+            };
+            let speed =
+                (bounds.linear + bounds.projectile_spin * arm + bounds.target_spin * (reach + arm))
+                    .min(bounds.speed);
+            Member {
+                q,
+                arm,
+                speed,
+                time,
+                known: None,
+                last,
+            }
         })
-    };
-    let pending: Vec<Reverse<Pending>> = if members.len() >= PARALLEL_MEMBERS {
-        members
-            .par_iter()
-            .enumerate()
-            .with_min_len(512)
-            .map(first)
-            .collect()
-    } else {
-        members.iter().enumerate().map(first).collect()
-    };
-    let mut queue = BinaryHeap::from(pending);
-    let mut cache = PlacementCache {
-        motion,
-        known: Default::default(),
-    };
-    let mut steps = members.len() as u64;
-    // The earliest member is measured and, unless it touches, its entry is moved to its new
-    // time in place (one sift instead of a pop and a push); the order is total, so the
-    // sequence of members measured is that of any priority queue.
-    while let Some(mut earliest) = queue.peek_mut() {
-        let Reverse(next) = *earliest;
-        if next.time > t_out || steps >= MAX_STEPS {
+        .collect();
+    let window = bounds.interval * WINDOW_INTERVALS;
+    let mut placements = LatticePlacements::new(motion);
+    let mut earliest: Option<Pending> = None;
+    let mut steps = 0u64;
+    let mut window_start = t0;
+    loop {
+        let limit = (window_start + window).min(t_out);
+        let (found, taken) = if let Some(size) = chunk {
+            state
+                .par_chunks_mut(size)
+                .enumerate()
+                .map(|(c, chunk)| {
+                    let mut placements = LatticePlacements::new(motion);
+                    placements.cover((t0, bounds.interval), window_start, limit);
+                    let budget = MAX_STEPS.saturating_sub(steps);
+                    let first = c * size;
+                    search.advance(chunk, first, limit, earliest, &mut placements, budget)
+                })
+                .reduce(|| (None, 0), |(a, m), (b, n)| (earlier(a, b), m + n))
+        } else {
+            placements.cover((t0, bounds.interval), window_start, limit);
+            let budget = MAX_STEPS.saturating_sub(steps);
+            search.advance(&mut state, 0, limit, earliest, &mut placements, budget)
+        };
+        steps += taken;
+        earliest = earlier(earliest, found);
+        if steps >= MAX_STEPS {
             return None;
         }
-        steps += 1;
-        let q = members[next.member as usize];
-        match search.measure(q, next.time, &mut |t| cache.get(t)) {
-            Measured::Touching => {
-                let (rotation, offset) = motion.transform(next.time);
-                let placed = members
-                    .iter()
-                    .map(|q| rotation * *q + offset + target_center)
-                    .collect();
-                return Some(RotatingHit {
-                    time: next.time,
-                    members: placed,
-                    steps,
-                });
-            }
-            Measured::SafeUntil(time) => earliest.0.time = time,
+        if let Some(contact) = earliest {
+            let (rotation, offset) = motion.transform(contact.time);
+            let placed = members
+                .iter()
+                .map(|q| rotation * *q + offset + target_center)
+                .collect();
+            return Some(RotatingHit {
+                time: contact.time,
+                members: placed,
+                steps,
+            });
         }
+        if limit >= t_out {
+            return None;
+        }
+        window_start = limit;
     }
-    None
 }
 
 /// Brute-force twin of [`rotating_cast`]: conservative advancement of the whole projectile,
@@ -437,163 +561,4 @@ fn sphere_crossing(motion: &RigidMotion, reach: Real) -> Option<(Real, Real)> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::math::Vector;
-    use crate::query::sphere_cast;
-
-    #[test]
-    fn without_spin_it_finds_the_ballistic_contact() {
-        let targets: Vec<Point> = (0..20)
-            .map(|i| Point::new(2.0 * i as f64 - 19.0, 0.3 * (i % 3) as f64, 0.0))
-            .collect();
-        let grid = SpatialGrid::from_points(&targets);
-        for k in 0..20 {
-            let start = Point::new(-5.0 + k as f64 * 0.7, 0.9, 40.0);
-            let motion = RigidMotion {
-                start,
-                velocity: Vector::new(0.0, 0.0, -3.0),
-                target_spin: Vector::ZERO,
-                projectile_spin: Vector::ZERO,
-            };
-            let rotating = rotating_cast(
-                &grid,
-                Point::ZERO,
-                20.0,
-                &[Point::ZERO],
-                0.0,
-                &motion,
-                1e-11,
-            );
-            let ballistic = sphere_cast(&grid, start, Vector::new(0.0, 0.0, -1.0), 100.0);
-            match (rotating, ballistic) {
-                (Some(r), Some(b)) => {
-                    assert!(
-                        (r.time * 3.0 - b.time_of_impact).abs() < 1e-9,
-                        "{} vs {}",
-                        r.time * 3.0,
-                        b.time_of_impact
-                    );
-                    let d = targets
-                        .iter()
-                        .map(|c| (*c - r.members[0]).length())
-                        .fold(f64::INFINITY, f64::min);
-                    assert!((2.0 - 1e-12..=2.0 + 1e-10).contains(&d));
-                }
-                (None, None) => {}
-                other => panic!("disagree: {other:?}"),
-            }
-        }
-    }
-
-    #[test]
-    fn a_spinning_target_is_touched_without_overlap() {
-        let targets: Vec<Point> = (0..30)
-            .map(|i| Point::new(2.0 * (i % 6) as f64 - 5.0, 2.0 * (i / 6) as f64 - 4.0, 0.0))
-            .collect();
-        let grid = SpatialGrid::from_points(&targets);
-        let members = [Point::new(-1.0, 0.0, 0.0), Point::new(1.0, 0.0, 0.0)];
-        let mut hits = 0;
-        for k in 0..50 {
-            let motion = RigidMotion {
-                start: Point::new(0.3 * k as f64 - 7.0, 1.1, 30.0),
-                velocity: Vector::new(0.0, 0.0, -1.0),
-                target_spin: Vector::new(0.05, 0.2, 0.4),
-                projectile_spin: Vector::new(1.0, 0.0, 0.3),
-            };
-            if let Some(hit) = rotating_cast(&grid, Point::ZERO, 9.0, &members, 1.0, &motion, 1e-11)
-            {
-                hits += 1;
-                let d = hit
-                    .members
-                    .iter()
-                    .flat_map(|m| targets.iter().map(move |c| (*c - *m).length()))
-                    .fold(f64::INFINITY, f64::min);
-                assert!((2.0 - 1e-12..=2.0 + 1e-9).contains(&d), "distance {d}");
-                assert!(
-                    ((hit.members[0] - hit.members[1]).length() - 2.0).abs() < 1e-12,
-                    "the projectile stays rigid"
-                );
-            }
-        }
-        assert!(hits > 10);
-    }
-
-    /// Random fluffy targets and spinning projectiles: the queue-and-sweep search and the
-    /// whole-body conservative advancement against every sphere find the same first contact.
-    #[test]
-    fn agrees_with_brute_force_on_random_bodies() {
-        use crate::math::random_unit_vector;
-        use crate::rng::{event_stream, StreamKind};
-        use rand::RngExt;
-        let chain = |rng: &mut crate::rng::EventRng, n: usize| {
-            // A random walk of touching spheres that never overlaps.
-            let mut points = vec![Point::ZERO];
-            while points.len() < n {
-                let from = points[rng.random_range(0..points.len())];
-                let next = from + random_unit_vector(rng) * 2.0;
-                if points.iter().all(|p| (*p - next).length() >= 2.0 - 1e-12) {
-                    points.push(next);
-                }
-            }
-            let com = crate::aggregate::center_of_mass(&points);
-            points.iter().map(|p| *p - com).collect::<Vec<_>>()
-        };
-        let mut hits = 0;
-        for case in 0..60u64 {
-            let mut rng = event_stream(case, StreamKind::Analysis, 7);
-            let (n_t, n_p) = (rng.random_range(5..60), rng.random_range(1..12));
-            let targets = chain(&mut rng, n_t);
-            let members = chain(&mut rng, n_p);
-            let radius = |ps: &[Point]| ps.iter().map(|p| p.length()).fold(0.0, Real::max);
-            let (target_radius, projectile_radius) = (radius(&targets), radius(&members));
-            let reach = target_radius + projectile_radius + CONTACT_DISTANCE;
-            let direction = random_unit_vector(&mut rng);
-            let aim = random_unit_vector(&mut rng) * rng.random_range(0.0..reach);
-            let motion = RigidMotion {
-                start: aim - direction * (reach + 5.0),
-                velocity: direction * rng.random_range(0.5..2.0),
-                target_spin: random_unit_vector(&mut rng) * rng.random_range(0.0..0.2),
-                projectile_spin: random_unit_vector(&mut rng) * rng.random_range(0.0..1.0),
-            };
-            let grid = SpatialGrid::from_points(&targets);
-            let args = (target_radius, projectile_radius);
-            let fast = rotating_cast(&grid, Point::ZERO, args.0, &members, args.1, &motion, 1e-11);
-            let slow = rotating_cast_brute_force(
-                &targets,
-                Point::ZERO,
-                args.0,
-                &members,
-                args.1,
-                &motion,
-                1e-11,
-            );
-            match (fast, slow) {
-                (Some(f), Some(s)) => {
-                    hits += 1;
-                    assert!(
-                        (f.time - s.time).abs() < 1e-8,
-                        "case {case}: {} vs {}",
-                        f.time,
-                        s.time
-                    );
-                    for (a, b) in f.members.iter().zip(&s.members) {
-                        assert!((*a - *b).length() < 1e-7, "case {case}");
-                    }
-                    let closest = f
-                        .members
-                        .iter()
-                        .flat_map(|m| targets.iter().map(move |c| (*c - *m).length()))
-                        .fold(Real::INFINITY, Real::min);
-                    assert!(
-                        (2.0 - 1e-12..=2.0 + 1e-10).contains(&closest),
-                        "case {case}"
-                    );
-                }
-                (None, None) => {}
-                (f, s) => panic!("case {case}: fast {f:?}, brute force {s:?}"),
-            }
-        }
-        assert!(hits > 20, "only {hits} hits");
-    }
-}
+mod tests;
