@@ -34,7 +34,7 @@ mod near_centres;
 
 use super::sphere_cast::segment_cast;
 use crate::grid::{SpatialGrid, CELL_SIZE};
-use crate::math::{Point, Real, Rotation, CONTACT_DISTANCE};
+use crate::math::{Point, Real, Rotation, Vector, CONTACT_DISTANCE};
 use crate::motion::RigidMotion;
 use lattice::LatticePlacements;
 use near_centres::NearCentres;
@@ -50,6 +50,10 @@ const MAX_STEPS: u64 = 20_000_000;
 /// Sweep intervals in one window of the search (see [`rotating_cast_until`]): long enough that
 /// the members' loops run long, short enough that few measurements go past the contact.
 const WINDOW_INTERVALS: Real = 16.0;
+/// Ratio of successive sweep intervals, `2^(1/4)`, and their number (the longest is 64 times
+/// the shortest).
+const INTERVAL_STEP: Real = 1.189_207_115_002_721;
+const INTERVAL_CLASSES: usize = 25;
 /// Projectiles at least this large advance their members in parallel, in chunks of
 /// `CHUNK_MEMBERS`.
 const PARALLEL_MEMBERS: usize = 2048;
@@ -76,8 +80,12 @@ struct MotionBounds {
     linear: Real,
     projectile_spin: Real,
     target_spin: Real,
+    /// Direction of the projectile's spin (zero without spin).
+    spin_axis: Vector,
     /// Sweep interval: over this time a point stays within `SWEEP_SLACK` of its chord.
     interval: Real,
+    /// `reach`, the farthest the projectile's centre is from the target's in the search.
+    reach: Real,
 }
 
 impl MotionBounds {
@@ -101,18 +109,36 @@ impl MotionBounds {
             linear: motion.velocity.length(),
             projectile_spin: w_p,
             target_spin: w_t,
+            spin_axis: motion.projectile_spin.normalize_or_zero(),
             interval,
+            reach,
         }
     }
 
-    /// Speed bound of the member at body distance `arm` from the projectile's centre of mass
-    /// while it stays within `lever` of the target's centre: `|v| + |w_p| arm + |w_t| lever`
-    /// (at most [`Self::speed`]). Near contact this is what limits conservative advancement:
+    /// Sweep interval of the member at distance `axial` from the projectile's spin axis and
+    /// `arm` from its centre of mass: the bound of [`Self::new`] with `|u'| <= |v| + |w_p|
+    /// axial`, `|u''| = |w_p|^2 axial` (the member turns on a circle about that axis) and
+    /// `|u| <= reach + arm`. At least [`Self::interval`].
+    fn member_interval(&self, axial: Real, arm: Real) -> Real {
+        let (w_t, w_p) = (self.target_spin, self.projectile_spin);
+        let lab_speed = self.linear + w_p * axial;
+        let acceleration =
+            w_p * w_p * axial + 2.0 * w_t * lab_speed + w_t * w_t * (self.reach + arm);
+        if acceleration > 0.0 {
+            (8.0 * SWEEP_SLACK / acceleration).sqrt().max(self.interval)
+        } else {
+            Real::INFINITY
+        }
+    }
+
+    /// Speed bound of the member at distance `axial` from the projectile's spin axis while it
+    /// stays within `lever` of the target's centre: `|v| + |w_p| axial + |w_t| lever` (at most
+    /// [`Self::speed`]). Near contact this is what limits conservative advancement:
     /// the touching members of a spinning projectile are rarely its farthest, and the target's
     /// spin moves them by their own distance from its axis, not by the farthest reach.
     #[inline]
-    fn member_speed(&self, arm: Real, lever: Real) -> Real {
-        (self.linear + self.projectile_spin * arm + self.target_spin * lever).min(self.speed)
+    fn member_speed(&self, axial: Real, lever: Real) -> Real {
+        (self.linear + self.projectile_spin * axial + self.target_spin * lever).min(self.speed)
     }
 }
 
@@ -162,11 +188,14 @@ fn earlier(a: Option<Pending>, b: Option<Pending>) -> Option<Pending> {
 struct Member {
     /// Body coordinates.
     q: Point,
-    /// `|q|`.
-    arm: Real,
-    /// Speed bound of this member while the search lasts: `|v| + |w_p| arm + |w_t| (reach +
-    /// arm)`, since it stays within `arm` of the projectile's centre.
+    /// Distance from the projectile's spin axis through its centre of mass (a bound a little
+    /// above it, for rounding).
+    axial: Real,
+    /// Speed bound of this member while the search lasts: `|v| + |w_p| axial + |w_t| (reach
+    /// + arm)`, since it stays within `arm` of the projectile's centre.
     speed: Real,
+    /// Index of its sweep interval in [`Search::intervals`].
+    class: usize,
     /// Next time to measure it.
     time: Real,
     /// Its position at `time` when the last measurement swept to there.
@@ -182,8 +211,12 @@ struct Search<'a> {
     center: Point,
     radius: Real,
     bounds: MotionBounds,
-    /// Start of the search and origin of the lattice of sweep end times.
+    /// Start of the search and origin of the lattices of sweep end times.
     t0: Real,
+    /// The sweep intervals, each its own lattice: `interval * INTERVAL_STEP^c`. A member
+    /// sweeps by the longest one within its own bound ([`MotionBounds::member_interval`]), so
+    /// that members sweeping freely share their end times in groups.
+    intervals: Vec<Real>,
     /// End of the search: the projectile's centre leaves the reach sphere for good.
     t_out: Real,
     tolerance: Real,
@@ -193,11 +226,11 @@ struct Search<'a> {
 pub(super) type Placement = (Rotation, Point);
 
 impl Search<'_> {
-    /// End of the sweep interval that starts at `t`: the next point of the lattice
+    /// End of the sweep interval of `class` that starts at `t`: the next point of the lattice
     /// `t0 + k interval`, with its `k`, so that members sweeping freely share their end times
     /// and the placements there are computed once. At `t_out` there is no `k`.
-    fn sweep_end(&self, t: Real) -> (Real, Option<Real>) {
-        let interval = self.bounds.interval;
+    fn sweep_end(&self, t: Real, class: usize) -> (Real, Option<Real>) {
+        let interval = self.intervals[class];
         let mut k = ((t - self.t0) / interval).floor() + 1.0;
         if self.t0 + k * interval <= t {
             k += 1.0;
@@ -222,7 +255,7 @@ impl Search<'_> {
         let y = member
             .known
             .unwrap_or_else(|| place(placements.motion.transform(t)));
-        let (end, lattice) = self.sweep_end(t);
+        let (end, lattice) = self.sweep_end(t, member.class);
         let outside = (y - self.center).length() - self.radius - CONTACT_DISTANCE;
         if outside > 0.0 && (end <= t || outside >= speed * (end - t)) {
             // The member cannot reach the target's sphere within the interval; `t_out` ends
@@ -237,7 +270,7 @@ impl Search<'_> {
         let known_near = near.nearest(y);
         if end > t && !matches!(known_near, Some(Some(_))) {
             let at_end = place(match lattice {
-                Some(k) => placements.lattice_point(k, end),
+                Some(k) => placements.lattice_point(member.class, k, end),
                 None => placements.search_end(end),
             });
             let chord = at_end - y;
@@ -276,7 +309,7 @@ impl Search<'_> {
             // While the member moves less than `gap` it stays within `|y - c| + gap` of the
             // target's centre, so at most this fast; it cannot close the gap sooner.
             let lever = (y - self.center).length() + gap;
-            let member_speed = self.bounds.member_speed(member.arm, lever);
+            let member_speed = self.bounds.member_speed(member.axial, lever);
             Measured::SafeUntil(t + gap / member_speed)
         }
     }
@@ -424,6 +457,9 @@ fn rotating_cast_in_chunks(
         radius: target_radius,
         bounds,
         t0,
+        intervals: std::iter::successors(Some(bounds.interval), |i| Some(i * INTERVAL_STEP))
+            .take(INTERVAL_CLASSES)
+            .collect(),
         t_out,
         tolerance,
     };
@@ -438,13 +474,19 @@ fn rotating_cast_in_chunks(
                 Some((enter, leave)) => (enter.max(t0), leave.min(t_out)),
                 None => (Real::INFINITY, Real::NEG_INFINITY),
             };
-            let speed =
-                (bounds.linear + bounds.projectile_spin * arm + bounds.target_spin * (reach + arm))
-                    .min(bounds.speed);
+            let axis = bounds.spin_axis;
+            let axial = ((q - axis * q.dot(axis)).length() * (1.0 + 1e-9) + 1e-12).min(arm);
+            let speed = (bounds.linear
+                + bounds.projectile_spin * axial
+                + bounds.target_spin * (reach + arm))
+                .min(bounds.speed);
+            let own = bounds.member_interval(axial, arm);
+            let class = search.intervals.partition_point(|&i| i <= own).max(1) - 1;
             Member {
                 q,
-                arm,
+                axial,
                 speed,
+                class,
                 time,
                 known: None,
                 last,
@@ -464,14 +506,14 @@ fn rotating_cast_in_chunks(
                 .enumerate()
                 .map(|(c, chunk)| {
                     let mut placements = LatticePlacements::new(motion);
-                    placements.cover((t0, bounds.interval), window_start, limit);
+                    placements.cover(t0, &search.intervals, window_start, limit);
                     let budget = MAX_STEPS.saturating_sub(steps);
                     let first = c * size;
                     search.advance(chunk, first, limit, earliest, &mut placements, budget)
                 })
                 .reduce(|| (None, 0), |(a, m), (b, n)| (earlier(a, b), m + n))
         } else {
-            placements.cover((t0, bounds.interval), window_start, limit);
+            placements.cover(t0, &search.intervals, window_start, limit);
             let budget = MAX_STEPS.saturating_sub(steps);
             search.advance(&mut state, 0, limit, earliest, &mut placements, budget)
         };
