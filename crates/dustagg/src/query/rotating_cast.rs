@@ -20,8 +20,9 @@
 //! - *Conservative advancement* (Mirtich 1996) near contact: no point of the projectile moves
 //!   faster than `V = |v| + |w_p| R_p + |w_t| (D + R_p)` in the target frame while its centre is
 //!   within `D = R_t + R_p + 2` of the target's, so a member at gap `g` (centre distance minus
-//!   2) cannot touch before `t + g / V`. A member's own bound, from its body distance (and near
-//!   contact its distance from the target's centre), replaces `V` where it is smaller. Near contact the
+//!   2) cannot touch before `t + g / V`. A member's own bound, from its distance to the projectile's
+//!   spin axis (and near contact its distance from the target's centre), replaces `V` where it
+//!   is smaller. Near contact the
 //!   target's centres about the member are kept ([`NearCentres`]), so the repeated measurements
 //!   of one approach read them once.
 //!
@@ -96,36 +97,30 @@ impl MotionBounds {
         let (w_t, w_p) = (motion.target_spin.length(), motion.projectile_spin.length());
         let lever = reach + projectile_radius;
         let lab_speed = motion.velocity.length() + w_p * projectile_radius;
-        let speed = lab_speed + w_t * lever;
-        let acceleration =
-            w_p * w_p * projectile_radius + 2.0 * w_t * lab_speed + w_t * w_t * lever;
-        let interval = if acceleration > 0.0 {
-            (8.0 * SWEEP_SLACK / acceleration).sqrt()
-        } else {
-            Real::INFINITY
-        };
-        Self {
-            speed,
+        let mut bounds = Self {
+            speed: lab_speed + w_t * lever,
             linear: motion.velocity.length(),
             projectile_spin: w_p,
             target_spin: w_t,
             spin_axis: motion.projectile_spin.normalize_or_zero(),
-            interval,
+            interval: Real::INFINITY,
             reach,
-        }
+        };
+        bounds.interval = bounds.sweep_interval(projectile_radius, projectile_radius);
+        bounds
     }
 
-    /// Sweep interval of the member at distance `axial` from the projectile's spin axis and
-    /// `arm` from its centre of mass: the bound of [`Self::new`] with `|u'| <= |v| + |w_p|
-    /// axial`, `|u''| = |w_p|^2 axial` (the member turns on a circle about that axis) and
-    /// `|u| <= reach + arm`. At least [`Self::interval`].
-    fn member_interval(&self, axial: Real, arm: Real) -> Real {
+    /// Longest interval over which a point at distance `axial` from the projectile's spin axis
+    /// and `arm` from its centre of mass stays within `SWEEP_SLACK` of its chord: the bound of
+    /// [`Self::new`] with `|u'| <= |v| + |w_p| axial`, `|u''| = |w_p|^2 axial` (the point turns
+    /// on a circle about that axis) and `|u| <= reach + arm`.
+    fn sweep_interval(&self, axial: Real, arm: Real) -> Real {
         let (w_t, w_p) = (self.target_spin, self.projectile_spin);
         let lab_speed = self.linear + w_p * axial;
         let acceleration =
             w_p * w_p * axial + 2.0 * w_t * lab_speed + w_t * w_t * (self.reach + arm);
         if acceleration > 0.0 {
-            (8.0 * SWEEP_SLACK / acceleration).sqrt().max(self.interval)
+            (8.0 * SWEEP_SLACK / acceleration).sqrt()
         } else {
             Real::INFINITY
         }
@@ -192,7 +187,7 @@ struct Member {
     /// above it, for rounding).
     axial: Real,
     /// Speed bound of this member while the search lasts: `|v| + |w_p| axial + |w_t| (reach
-    /// + arm)`, since it stays within `arm` of the projectile's centre.
+    /// + |q|)`, since it stays within `|q|` of the projectile's centre.
     speed: Real,
     /// Index of its sweep interval in [`Search::intervals`].
     class: usize,
@@ -201,7 +196,7 @@ struct Member {
     /// Its position at `time` when the last measurement swept to there.
     known: Option<Point>,
     /// After this time it cannot touch: its distance from the target's centre is at least
-    /// the centre's, less `arm`, and the centre is then farther than `R_t + 2 + arm`.
+    /// the centre's, less `|q|`, and the centre is then farther than `R_t + 2 + |q|`.
     last: Real,
 }
 
@@ -214,7 +209,7 @@ struct Search<'a> {
     /// Start of the search and origin of the lattices of sweep end times.
     t0: Real,
     /// The sweep intervals, each its own lattice: `interval * INTERVAL_STEP^c`. A member
-    /// sweeps by the longest one within its own bound ([`MotionBounds::member_interval`]), so
+    /// sweeps by the longest one within its own bound ([`MotionBounds::sweep_interval`]), so
     /// that members sweeping freely share their end times in groups.
     intervals: Vec<Real>,
     /// End of the search: the projectile's centre leaves the reach sphere for good.
@@ -332,25 +327,21 @@ impl Search<'_> {
         for (j, member) in members.iter_mut().enumerate() {
             let index = (first + j) as u32;
             let limit = limit.min(member.last);
-            while member.time <= limit
-                && earliest.is_none_or(|e| {
-                    (Pending {
-                        time: member.time,
-                        member: index,
-                    }) < e
-                })
-            {
+            loop {
+                let here = Pending {
+                    time: member.time,
+                    member: index,
+                };
+                if here.time > limit || earliest.is_some_and(|e| here >= e) {
+                    break;
+                }
                 if steps >= budget {
                     return (found, steps);
                 }
                 steps += 1;
                 match self.measure(member, placements, &mut near) {
                     Measured::Touching => {
-                        let contact = Pending {
-                            time: member.time,
-                            member: index,
-                        };
-                        (earliest, found) = (Some(contact), Some(contact));
+                        (earliest, found) = (Some(here), Some(here));
                         break;
                     }
                     Measured::SafeUntil(next) => (member.time, member.known) = (next, None),
@@ -476,11 +467,8 @@ fn rotating_cast_in_chunks(
             };
             let axis = bounds.spin_axis;
             let axial = ((q - axis * q.dot(axis)).length() * (1.0 + 1e-9) + 1e-12).min(arm);
-            let speed = (bounds.linear
-                + bounds.projectile_spin * axial
-                + bounds.target_spin * (reach + arm))
-                .min(bounds.speed);
-            let own = bounds.member_interval(axial, arm);
+            let speed = bounds.member_speed(axial, reach + arm);
+            let own = bounds.sweep_interval(axial, arm);
             let class = search.intervals.partition_point(|&i| i <= own).max(1) - 1;
             Member {
                 q,
