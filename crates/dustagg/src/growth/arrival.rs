@@ -54,6 +54,16 @@ pub(crate) struct Trajectory {
     pub(crate) reach: Real,
 }
 
+impl Trajectory {
+    /// Whether a sphere of `radius` moved along this trajectory stays clear of contact with
+    /// the sphere of `other` about `center` up to its reach.
+    pub(crate) fn is_clear_of(&self, radius: Real, center: Point, other: Real) -> bool {
+        let distance = radius + other + CONTACT_DISTANCE;
+        time_of_approach(self.origin, self.direction, center, distance)
+            .is_none_or(|t| t > self.reach)
+    }
+}
+
 /// Where an arrival's monomers stick: a single monomer needs no allocation, which matters
 /// because arrivals are built on worker threads and dropped on the committing one.
 pub(crate) enum Placed {
@@ -110,11 +120,9 @@ impl Arrival {
         std::iter::once(&self.hit)
             .chain(&self.misses)
             .all(|trajectory| {
-                added.iter().all(|&(center, radius)| {
-                    let distance = self.radius + radius + CONTACT_DISTANCE;
-                    time_of_approach(trajectory.origin, trajectory.direction, center, distance)
-                        .is_none_or(|t| t > trajectory.reach)
-                })
+                added
+                    .iter()
+                    .all(|&(center, radius)| trajectory.is_clear_of(self.radius, center, radius))
             })
     }
 }

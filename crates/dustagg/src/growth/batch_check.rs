@@ -12,7 +12,6 @@
 
 use super::arrival::{Arrival, Trajectory};
 use crate::math::{Point, Real, Vector, CONTACT_DISTANCE};
-use crate::query::time_of_approach;
 
 /// Margin (r0) of the box test over the rounding of the clipped segment and of the exact test.
 const MARGIN: Real = 1e-6;
@@ -76,9 +75,7 @@ impl<'a> BatchIndex<'a> {
                 if center.cmplt(lower).any() || center.cmpgt(upper).any() {
                     return true;
                 }
-                let distance = radius + other + CONTACT_DISTANCE;
-                time_of_approach(trajectory.origin, trajectory.direction, center, distance)
-                    .is_none_or(|t| t > trajectory.reach)
+                trajectory.is_clear_of(radius, center, other)
             })
     }
 
