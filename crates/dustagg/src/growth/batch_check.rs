@@ -9,9 +9,15 @@
 //! sphere and grown by the largest contact distance is a box, and only the projectiles whose
 //! x falls in the box's range, and whose y and z fall in it too, get the exact test. The
 //! filter leaves out only pairs that cannot touch, so each verdict is the one of the full test.
+//!
+//! The verdicts are made beside the in-order commit ([`Verdicts`]): the workers that would
+//! otherwise wait for the commit claim the arrivals one by one and check them, and the commit
+//! reads each verdict when it reaches that arrival (or makes it itself if no worker has claimed
+//! it yet), so the check costs the commit almost nothing on two threads or more.
 
 use super::arrival::{Arrival, Trajectory};
 use crate::math::{Point, Real, Vector, CONTACT_DISTANCE};
+use std::sync::atomic::{AtomicBool, AtomicU32, AtomicUsize, Ordering};
 
 /// Margin (r0) of the box test over the rounding of the clipped segment and of the exact test.
 const MARGIN: Real = 1e-6;
@@ -105,6 +111,96 @@ impl<'a> BatchIndex<'a> {
     }
 }
 
+/// Arrivals checked together: a worker publishes their verdicts at once, in one cache line,
+/// so the commit waits for that line once per chunk rather than once per arrival (on the
+/// same line as the worker's next stores, each read would take the line back from it).
+const CHUNK: usize = 16;
+/// The flag of a chunk whose verdicts are made; bit `k` below it is arrival `k`'s verdict.
+const DONE: u32 = 1 << 31;
+
+/// The verdicts of one chunk, alone in its cache line.
+#[repr(align(64))]
+struct Slot(AtomicU32);
+
+/// The verdicts of one batch ([`BatchIndex::undisturbed_before`] of each arrival against the
+/// ones before it), made chunk by chunk by whichever thread claims a chunk first: the idle
+/// workers through [`Verdicts::fill`], the commit through [`Verdicts::get`]. A verdict
+/// depends on the arrivals alone, so who makes it changes nothing.
+pub(crate) struct Verdicts<'a> {
+    index: &'a BatchIndex<'a>,
+    arrivals: &'a [Arrival],
+    slots: Vec<Slot>,
+    /// The first chunk nobody has claimed.
+    next: AtomicUsize,
+}
+
+/// The chunk of verdicts the commit read last: (chunk, its slot).
+pub(crate) struct VerdictCursor(usize, u32);
+
+impl VerdictCursor {
+    pub(crate) fn new() -> Self {
+        Self(usize::MAX, 0)
+    }
+}
+
+impl<'a> Verdicts<'a> {
+    pub(crate) fn new(index: &'a BatchIndex<'a>, arrivals: &'a [Arrival]) -> Self {
+        Self {
+            index,
+            arrivals,
+            slots: (0..arrivals.len().div_ceil(CHUNK))
+                .map(|_| Slot(AtomicU32::new(0)))
+                .collect(),
+            next: AtomicUsize::new(0),
+        }
+    }
+
+    /// Claims and checks chunks in order until none is left or `go_on` is cleared.
+    pub(crate) fn fill(&self, go_on: &AtomicBool) {
+        while go_on.load(Ordering::Relaxed) && self.claim_and_check() {}
+    }
+
+    /// Checks the first unclaimed chunk, if any is left.
+    fn claim_and_check(&self) -> bool {
+        let chunk = self.next.fetch_add(1, Ordering::Relaxed);
+        let Some(slot) = self.slots.get(chunk) else {
+            return false;
+        };
+        let first = chunk * CHUNK;
+        let end = (first + CHUNK).min(self.arrivals.len());
+        let verdicts = (first..end).fold(DONE, |bits, i| {
+            let clear = self.index.undisturbed_before(&self.arrivals[i], i);
+            bits | u32::from(clear) << (i - first)
+        });
+        slot.0.store(verdicts, Ordering::Release);
+        true
+    }
+
+    /// Whether arrival `i` is undisturbed by the arrivals before it. The commit asks in
+    /// order: chunks are claimed in order, so `i`'s chunk is then either being checked by a
+    /// worker (this waits for it) or the next to claim (this checks it).
+    pub(crate) fn get(&self, i: usize, cursor: &mut VerdictCursor) -> bool {
+        let chunk = i / CHUNK;
+        if cursor.0 != chunk {
+            let bits = loop {
+                let bits = self.slots[chunk].0.load(Ordering::Acquire);
+                if bits & DONE != 0 {
+                    break bits;
+                }
+                if self.next.load(Ordering::Relaxed) <= chunk {
+                    // Nobody has claimed the chunk: the next claim is this chunk, unless a
+                    // worker takes it first, and then this waits for that worker.
+                    self.claim_and_check();
+                } else {
+                    std::hint::spin_loop();
+                }
+            };
+            *cursor = VerdictCursor(chunk, bits);
+        }
+        cursor.1 & 1 << (i % CHUNK) != 0
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -137,6 +233,12 @@ mod tests {
     fn verdicts_equal_the_all_pairs_test() {
         let mut disturbed = 0;
         for case in 0..60u64 {
+            // Batches of every length up to 128, most not a whole number of verdict chunks.
+            let len = if case % 4 == 0 {
+                128
+            } else {
+                1 + (case as usize * 37) % 128
+            };
             let mut rng = event_stream(case, StreamKind::Analysis, 11);
             let target = rng.random_range(5.0..400.0);
             let projectile_radius = if case % 3 == 0 {
@@ -145,7 +247,7 @@ mod tests {
                 0.0
             };
             let surface = case % 2 == 0;
-            let projectiles: Vec<(Point, Real)> = (0..128)
+            let projectiles: Vec<(Point, Real)> = (0..len)
                 .map(|_| {
                     let r = if surface {
                         target
@@ -156,6 +258,7 @@ mod tests {
                 })
                 .collect();
             let index = BatchIndex::new(&projectiles);
+            let mut arrivals = Vec::new();
             for (i, &(center, radius)) in projectiles.iter().enumerate() {
                 let direction = random_unit_vector(&mut rng);
                 // Start outside the target, aimed at this projectile's final centre, or, for
@@ -177,6 +280,28 @@ mod tests {
                     expected,
                     "case {case}, {i}"
                 );
+                arrivals.push(a);
+            }
+            // The verdicts read in order give the same, made by the reader alone or by the
+            // reader and a worker at once.
+            let expected: Vec<bool> = arrivals
+                .iter()
+                .enumerate()
+                .map(|(i, a)| a.is_undisturbed_by(&projectiles[..i]))
+                .collect();
+            for workers in 0..=1 {
+                let verdicts = Verdicts::new(&index, &arrivals);
+                let go_on = AtomicBool::new(true);
+                std::thread::scope(|s| {
+                    if workers == 1 {
+                        s.spawn(|| verdicts.fill(&go_on));
+                    }
+                    let mut cursor = VerdictCursor::new();
+                    for (i, &e) in expected.iter().enumerate() {
+                        assert_eq!(verdicts.get(i, &mut cursor), e, "case {case}, {i}");
+                    }
+                    go_on.store(false, Ordering::Relaxed);
+                });
             }
         }
         assert!(

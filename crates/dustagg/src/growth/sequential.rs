@@ -18,8 +18,8 @@
 //! speculative sphere is grown by `MIGRATION_REACH`, which bounds how far it can move.
 
 pub(crate) use super::arrival::SequentialRun;
-use super::arrival::{arrive, arrive_spinning, Arrival, Placed};
-use super::batch_check::BatchIndex;
+use super::arrival::{arrive, arrive_spinning, Arrival};
+use super::batch_check::{BatchIndex, VerdictCursor, Verdicts};
 use super::body::Projectile;
 use super::brownian::TargetBound;
 use super::jumps::FreeSpace;
@@ -317,36 +317,32 @@ impl Growing {
         self.target.flush();
     }
 
-    /// A speculative arrival whose migration is checked against the monomers `added` since its
-    /// snapshot: kept if none lies within reach of the centre it touched, else migrated again
-    /// on the target as it is now (in commit order, so it sees every earlier monomer).
+    /// The rest of a speculative arrival's migrating monomer, checked against the monomers
+    /// `added` since its snapshot: `None` (the speculative rest stands) if none lies within
+    /// reach of the centre it touched, else the rest migrated again on the target as it is
+    /// now (in commit order, so it sees every earlier monomer).
     fn migrated(
         &mut self,
         run: &SequentialRun,
-        mut arrival: Arrival,
+        arrival: &Arrival,
         added: &[(Point, Real)],
-    ) -> Arrival {
-        let Some(m) = arrival.migration else {
-            return arrival;
-        };
+    ) -> Option<Point> {
+        let m = arrival.migration?;
         let reach = MIGRATION_REACH + 1e-6;
         if added
             .iter()
             .all(|(c, _)| (*c - m.anchor).length_squared() > reach * reach)
         {
-            return arrival;
+            return None;
         }
-        let rest = migrate(
+        Some(migrate(
             self.target.grid(),
             m.touched,
             m.anchor,
             m.contact,
             run.migration,
             &mut self.scratch,
-        );
-        arrival.members = Placed::One(rest);
-        arrival.center = rest;
-        arrival
+        ))
     }
 
     /// Runs a batch of up to `batch` events speculatively in parallel and commits them in
@@ -366,8 +362,7 @@ impl Growing {
             .into_par_iter()
             .map(|i| arrive(grid, center, radius, run, i))
             .collect();
-        // Check each arrival, in parallel, against the speculative arrivals before it; these
-        // are the committed ones until the first arrival is cast again.
+        // Each arrival is checked against the speculative arrivals before it (`Verdicts`).
         // A migrating monomer ends within `MIGRATION_REACH` of its ballistic contact (both lie
         // 2 r0 from the monomer it touched first), so its speculative sphere is grown by that.
         let slack = if run.migration == Migration::None {
@@ -380,29 +375,30 @@ impl Growing {
             .map(|a| (a.center, a.radius + slack))
             .collect();
         let index = BatchIndex::new(&speculative);
-        let undisturbed: Vec<bool> = arrivals
-            .par_iter()
-            .enumerate()
-            .map(|(i, a)| index.undisturbed_before(a, i))
-            .collect();
+        let verdicts = Verdicts::new(&index, &arrivals);
         added.clear();
+        // Arrivals cast again in this batch (centre, radius): an arrival whose verdict is clear
+        // of every speculative arrival before it can still be disturbed by these, which landed
+        // elsewhere than their speculative twins.
+        let mut cast_again: Vec<(Point, Real)> = Vec::new();
+        let mut cursor = VerdictCursor::new();
         for &(ahead, _) in speculative.iter().take(PREFETCH_EARLY) {
             self.target.grid().prefetch_insert_early(ahead);
         }
-        // The other workers spin through the serial commit instead of going to sleep, so the
-        // next batch does not wait for them to wake (a futex round trip per worker and batch).
+        // The other workers make the verdicts ahead of the commit, then spin until it ends
+        // instead of going to sleep, so the next batch does not wait for them to wake (a futex
+        // round trip per worker and batch).
         let keep_awake = AtomicBool::new(true);
         rayon::scope(|s| {
             for _ in 1..rayon::current_num_threads() {
                 s.spawn(|_| {
+                    verdicts.fill(&keep_awake);
                     while keep_awake.load(Ordering::Acquire) {
                         std::hint::spin_loop();
                     }
                 });
             }
-            let mut speculation_holds = true;
-            for (n, ((i, arrival), undisturbed)) in (j..).zip(arrivals).zip(undisturbed).enumerate()
-            {
+            for (n, (i, guess)) in (j..).zip(&arrivals).enumerate() {
                 if let Some(&(ahead, _)) = speculative.get(n + PREFETCH_EARLY) {
                     self.target.grid().prefetch_insert_early(ahead);
                 }
@@ -413,26 +409,22 @@ impl Growing {
                 if self.target.bounding_sphere() != (center, radius) {
                     break;
                 }
-                let keep = if speculation_holds {
-                    undisturbed
+                let keep = verdicts.get(n, &mut cursor) && guess.is_undisturbed_by(&cast_again);
+                let recast;
+                let (arrival, rest) = if keep {
+                    (guess, self.migrated(run, guess, added))
                 } else {
-                    arrival.is_undisturbed_by(added)
+                    recast = arrive(self.target.grid(), center, radius, run, i);
+                    cast_again.push((recast.center, recast.radius));
+                    (&recast, None)
                 };
-                let arrival = if keep {
-                    self.migrated(run, arrival, added)
-                } else {
-                    speculation_holds = false;
-                    arrive(self.target.grid(), center, radius, run, i)
+                let members = match &rest {
+                    Some(rest) => std::slice::from_ref(rest),
+                    None => arrival.members.as_slice(),
                 };
                 let trajectories = arrival.trajectories();
-                self.commit(
-                    progress,
-                    arrival.members.as_slice(),
-                    (trajectories, 0),
-                    i,
-                    false,
-                );
-                added.push((arrival.center, arrival.radius));
+                self.commit(progress, members, (trajectories, 0), i, false);
+                added.push((rest.unwrap_or(arrival.center), arrival.radius));
             }
             keep_awake.store(false, Ordering::Release);
         });
