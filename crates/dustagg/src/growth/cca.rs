@@ -18,16 +18,22 @@ use super::trials::first_success;
 use super::GrowthError;
 use crate::aggregate::{center_of_mass, max_center_distance, Aggregate};
 use crate::grid::SpatialGrid;
-use crate::math::{launch_offset, random_rotation, random_unit_vector, Point, CONTACT_DISTANCE};
+use crate::math::{
+    launch_offset, random_rotation, random_unit_vector, Point, Real, CONTACT_DISTANCE,
+};
 use crate::motion::{RigidMotion, ThermalBody, ThermalEncounter};
 use crate::query::{projected_cast, rotating_cast, SPIN_CONTACT_TOLERANCE};
 use crate::rng::{derived_seed, event_stream, trajectory_stream, EventRng, StreamKind};
 use rayon::prelude::*;
+use std::cell::Cell;
 
 /// Monomers of work between two polls of [`Progress::stop_requested`]: a whole level of a run
 /// of 2^20 monomers, so such runs share out each level at once (about a second at most between
 /// polls).
 const MONOMERS_PER_POLL: usize = 1 << 20;
+/// Monomers of the collisions run as one task: the first levels' collisions of a few monomers
+/// each are too small to be shared out and reported one by one.
+const MONOMERS_PER_TASK: usize = 1 << 12;
 
 /// A CCA run: `2^levels` monomers, the seed of every stream, whether both clusters of a
 /// collision spin, and the Brownian steps if the clusters meet by random walks.
@@ -161,19 +167,23 @@ impl CcaGrowth {
                 ..
             } = self.run;
             let range = first as usize * block..(first + chunk) as usize * block;
+            // Small collisions go in groups, one task and one progress report each.
+            let group = (MONOMERS_PER_TASK / block).max(1);
             let level_stats: Vec<GrowthStats> = self.positions[range]
-                .par_chunks_mut(block)
+                .par_chunks_mut(block * group)
                 .enumerate()
-                .map(|(i, cluster)| {
-                    let event = first_event + first + i as u64;
-                    let (trajectories, jumps) =
-                        collision(cluster, seed, event, rotation, &walk, width);
-                    progress.advance(1);
-                    GrowthStats {
-                        collisions: 1,
-                        trajectories,
-                        jumps,
+                .map(|(g, clusters)| {
+                    let mut stats = GrowthStats::default();
+                    for (k, cluster) in clusters.chunks_mut(block).enumerate() {
+                        let event = first_event + first + (g * group + k) as u64;
+                        let (trajectories, jumps) =
+                            collision(cluster, seed, event, rotation, &walk, width);
+                        stats.collisions += 1;
+                        stats.trajectories += trajectories;
+                        stats.jumps += jumps;
                     }
+                    progress.advance(stats.collisions);
+                    stats
                 })
                 .collect();
             for s in level_stats {
@@ -241,24 +251,50 @@ fn collide(a: &[Point], b: &mut [Point], rng: &mut EventRng) -> u64 {
     let radius_a = max_center_distance(a, Point::ZERO);
     let radius_b = max_center_distance(b, Point::ZERO);
     let start_distance = radius_a + radius_b + CONTACT_DISTANCE + 1.0;
-    let mut moved = vec![Point::ZERO; b.len()];
+    // Taken out while in use: a large collision's cast runs on rayon, and this thread may run
+    // another collision meanwhile, which then finds the buffer empty.
+    let mut moved = MOVED.take();
+    moved.clear();
+    moved.resize(b.len(), Point::ZERO);
+    let trajectories =
+        collide_by_trials(a, b, &mut moved, rng, radius_a + radius_b, start_distance);
+    if moved.capacity() <= KEPT_MOVED {
+        MOVED.set(moved);
+    }
+    trajectories
+}
+
+/// The largest buffer [`MOVED`] keeps (1.5 MB): the large collisions are few, and their
+/// buffers are not kept after them.
+const KEPT_MOVED: usize = 1 << 16;
+
+thread_local! {
+    /// The moving cluster of a trajectory, per worker thread: the first levels make millions of
+    /// collisions of a few monomers, for which a new vector each was a tenth of the time.
+    static MOVED: Cell<Vec<Point>> = const { Cell::new(Vec::new()) };
+}
+
+/// The trajectories of [`collide`], with `moved` (as long as `b`) to place `b` in.
+fn collide_by_trials(
+    a: &[Point],
+    b: &mut [Point],
+    moved: &mut [Point],
+    rng: &mut EventRng,
+    radii: Real,
+    start_distance: Real,
+) -> u64 {
     let mut trajectories = 0;
     loop {
         trajectories += 1;
         let rotation = random_rotation(rng);
         let direction = random_unit_vector(rng);
-        let offset = launch_offset(
-            rng,
-            direction,
-            radius_a + radius_b + CONTACT_DISTANCE,
-            start_distance,
-        );
+        let offset = launch_offset(rng, direction, radii + CONTACT_DISTANCE, start_distance);
         for (m, q) in moved.iter_mut().zip(b.iter()) {
             *m = rotation * *q + offset;
         }
-        if let Some(hit) = projected_cast(a, &moved, direction, 2.0 * start_distance) {
+        if let Some(hit) = projected_cast(a, moved, direction, 2.0 * start_distance) {
             let shift = direction * hit.time_of_impact;
-            for (q, m) in b.iter_mut().zip(&moved) {
+            for (q, m) in b.iter_mut().zip(moved.iter()) {
                 *q = *m + shift;
             }
             return trajectories;

@@ -10,12 +10,17 @@
 //! collision. Candidates are selected with a small margin and then tested with the same exact
 //! [`time_of_impact`] as the brute-force twin, so both give identical hits.
 
-use super::{ray_sphere::time_of_impact, BestHit, CastHit};
+use super::{aggregate_cast_brute_force, ray_sphere::time_of_impact, BestHit, CastHit};
 use crate::math::{floor_to_i64, orthonormal_basis, Point, Real, Vector, CONTACT_DISTANCE};
 use rayon::prelude::*;
 
 /// Margin by which projected candidates are over-selected before the exact test.
 const SELECTION_MARGIN: Real = 1e-6;
+/// Bodies with at most this many pairs of spheres are cast pair by pair, which costs less
+/// than binning them (the small clusters of the first CCA levels, by the million).
+const PAIRS_BY_BRUTE_FORCE: usize = 64;
+/// Moving bodies with fewer members are cast on the calling thread alone.
+const PARALLEL_FROM: usize = 512;
 
 /// First contact of the rigid body `members` moving along the unit vector `direction` by at
 /// most `max_distance`, with the fixed body `targets`. Runs the moving spheres in parallel with
@@ -29,7 +34,19 @@ pub fn projected_cast(
     if targets.is_empty() || members.is_empty() {
         return None;
     }
+    // Every way gives the same hit: the candidates are tested with the brute force's exact
+    // test, and hits are ordered totally (`CastHit::precedes`).
+    if targets.len() * members.len() <= PAIRS_BY_BRUTE_FORCE {
+        return aggregate_cast_brute_force(targets, members, direction, max_distance);
+    }
     let bins = ProjectedBins::new(targets, direction);
+    if members.len() < PARALLEL_FROM {
+        let mut best = BestHit::new(max_distance);
+        for (j, q) in members.iter().enumerate() {
+            bins.cast(targets, *q, direction, j as u32, &mut best);
+        }
+        return best.hit();
+    }
     members
         .par_iter()
         .enumerate()
@@ -171,7 +188,13 @@ mod tests {
             for _ in 0..10 {
                 let direction = random_unit_vector(&mut rng);
                 let offset = random_unit_vector(&mut rng) * 30.0 - direction * 80.0;
-                let n_members = rng.random_range(1..100);
+                // Up to 100 members, cast on one thread (pair by pair for the smallest), or, in
+                // one case of ten, enough to be cast in parallel.
+                let n_members = if case % 10 == 0 {
+                    rng.random_range(PARALLEL_FROM..PARALLEL_FROM + 400)
+                } else {
+                    rng.random_range(1..100)
+                };
                 let members: Vec<Point> = cloud(n_members, 15.0, &mut rng)
                     .into_iter()
                     .map(|q| q + offset)
