@@ -18,7 +18,7 @@ use rayon::prelude::*;
 const SELECTION_MARGIN: Real = 1e-6;
 /// Bodies with at most this many pairs of spheres are cast pair by pair, which costs less
 /// than binning them (the small clusters of the first CCA levels, by the million).
-const PAIRS_BY_BRUTE_FORCE: usize = 64;
+const PAIRS_BY_BRUTE_FORCE: usize = 256;
 /// Moving bodies with fewer members are cast on the calling thread alone.
 const PARALLEL_FROM: usize = 512;
 
