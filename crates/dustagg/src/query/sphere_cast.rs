@@ -213,6 +213,10 @@ fn cast_at<const SEGMENT: bool>(
     let mut cache = BlockCache::new();
     let mut blocks = Walk::new(origin, direction, inverse, t_in, BLOCK_SIZE);
     let mut entered = t_in;
+    // The last cell the walk covered (see `Fresh`), and the axis by which it entered the
+    // current block (none for the first).
+    let mut covered = None;
+    let mut entry_axis = None;
     loop {
         let exit = blocks.exit();
         let storage = grid.block_storage(blocks.cell);
@@ -223,14 +227,16 @@ fn cast_at<const SEGMENT: bool>(
                 storage,
                 near: grid.near_mask(storage),
             };
-            if walk_cells(grid, &ray, &home, entered, exit, &mut cache, best) {
+            let span = (entered, exit);
+            let entry = (&mut covered, entry_axis);
+            if walk_cells(grid, &ray, &home, span, entry, &mut cache, best) {
                 return;
             }
         }
         if exit >= best.bound().min(t_out) {
             return;
         }
-        blocks.advance(origin, inverse, BLOCK_SIZE);
+        entry_axis = Some(blocks.advance(origin, inverse, BLOCK_SIZE));
         entered = exit;
     }
 }
@@ -389,23 +395,121 @@ impl<const SEGMENT: bool> Ray<SEGMENT> {
     }
 }
 
-/// Walks the cells of the active block `home` from parameter `start` to `block_exit`; returns
-/// true when the best contact is final. Cells whose neighbourhood holds no monomer are skipped;
-/// a cell right after a tested one only adds the 3x3 slab ahead of the step. (The walk's first
+/// What the 3x3x3 neighbourhood of the walk's current cell adds to the cells it has
+/// *covered*: cells whose neighbourhood is tested or known empty. A cell whose near bit is
+/// clear has an empty neighbourhood, and so has every cell of an absent block (blocks within
+/// one cell of a monomer are stored), so every cell the ray crosses is covered, tested or not;
+/// a step to the next cell along one axis adds only the 3x3 slab ahead of it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Fresh {
+    Whole,
+    /// The slab at `cell[axis] + side`.
+    Slab {
+        axis: usize,
+        side: i64,
+    },
+    Nothing,
+}
+
+impl Fresh {
+    /// What the first cell `first` of a block's walk adds: nothing if it is the cell last
+    /// covered, a slab if it neighbours that cell along one axis, or if the block was entered
+    /// along `entry_axis` from a cell with an empty neighbourhood (an absent block's, or a
+    /// cell of the block before whose near bit is clear); else the whole neighbourhood.
+    fn at_entry(
+        grid: &SpatialGrid,
+        first: CellCoord,
+        step: [i64; 3],
+        (covered, entry_axis): (Option<CellCoord>, Option<usize>),
+        cache: &mut BlockCache,
+    ) -> Fresh {
+        if let Some(last) = covered {
+            let d = [first[0] - last[0], first[1] - last[1], first[2] - last[2]];
+            match d.iter().filter(|&&x| x != 0).count() {
+                0 => return Fresh::Nothing,
+                1 => {
+                    if let Some(axis) = (0..3).find(|&a| d[a] != 0 && d[a].abs() == 1) {
+                        return Fresh::Slab {
+                            axis,
+                            side: d[axis],
+                        };
+                    }
+                }
+                _ => {}
+            }
+        }
+        if let Some(axis) = entry_axis {
+            let mut before = first;
+            before[axis] -= step[axis];
+            if !grid.cell_is_near(before, cache) {
+                return Fresh::Slab {
+                    axis,
+                    side: step[axis],
+                };
+            }
+        }
+        Fresh::Whole
+    }
+}
+
+impl<const SEGMENT: bool> Ray<SEGMENT> {
+    /// Tests what `fresh` says the neighbourhood of cell `c` adds.
+    fn test_fresh(
+        &self,
+        grid: &SpatialGrid,
+        home: &Home,
+        c: CellCoord,
+        fresh: Fresh,
+        cache: &mut BlockCache,
+        best: &mut BestHit,
+    ) {
+        match fresh {
+            Fresh::Nothing => {}
+            Fresh::Slab { axis: 0, side } => {
+                let x = c[0] + side;
+                for dz in -1..=1 {
+                    for dy in -1..=1 {
+                        self.test_cell_from(grid, home, [x, c[1] + dy, c[2] + dz], cache, best);
+                    }
+                }
+            }
+            Fresh::Slab { axis, side } => {
+                let other = 3 - axis;
+                let mut row = c;
+                row[axis] += side;
+                for d in -1..=1 {
+                    row[other] = c[other] + d;
+                    self.test_row_from(grid, home, row, cache, best);
+                }
+            }
+            Fresh::Whole => {
+                for dz in -1..=1 {
+                    for dy in -1..=1 {
+                        self.test_row_from(grid, home, [c[0], c[1] + dy, c[2] + dz], cache, best);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Walks the cells of the active block `home` over the ray parameters `start..block_exit`;
+/// returns true when the best contact is final. Each cell tests only what its neighbourhood
+/// adds to the cells covered before ([`Fresh`]), and a cell with a clear near bit tests
+/// nothing. `covered` is the last cell covered, kept from block to block. (The walk's first
 /// cell can lie in a neighbouring block by rounding; cells and rows outside `home` are looked
 /// up in the grid.)
 fn walk_cells<const SEGMENT: bool>(
     grid: &SpatialGrid,
     ray: &Ray<SEGMENT>,
     home: &Home,
-    start: Real,
-    block_exit: Real,
+    (start, block_exit): (Real, Real),
+    (covered, entry_axis): (&mut Option<CellCoord>, Option<usize>),
     cache: &mut BlockCache,
     best: &mut BestHit,
 ) -> bool {
     let mut walk = Walk::new(ray.origin, ray.direction, ray.inverse, start, CELL_SIZE);
-    let mut crossed: Option<usize> = None;
-    let mut previous_tested = false;
+    let mut fresh = Fresh::at_entry(grid, walk.cell, walk.step, (*covered, entry_axis), cache);
     loop {
         let c = walk.cell;
         let near = if home.contains(c) {
@@ -414,34 +518,10 @@ fn walk_cells<const SEGMENT: bool>(
         } else {
             grid.cell_is_near(c, cache)
         };
-        match (near, previous_tested, crossed) {
-            (false, _, _) => {}
-            (true, true, Some(0)) => {
-                let x = c[0] + walk.step[0];
-                for dz in -1..=1 {
-                    for dy in -1..=1 {
-                        ray.test_cell_from(grid, home, [x, c[1] + dy, c[2] + dz], cache, best);
-                    }
-                }
-            }
-            (true, true, Some(axis)) => {
-                let other = 3 - axis;
-                let mut row = c;
-                row[axis] += walk.step[axis];
-                for d in -1..=1 {
-                    row[other] = c[other] + d;
-                    ray.test_row_from(grid, home, row, cache, best);
-                }
-            }
-            (true, _, _) => {
-                for dz in -1..=1 {
-                    for dy in -1..=1 {
-                        ray.test_row_from(grid, home, [c[0], c[1] + dy, c[2] + dz], cache, best);
-                    }
-                }
-            }
+        if near {
+            ray.test_fresh(grid, home, c, fresh, cache, best);
         }
-        previous_tested = near;
+        *covered = Some(c);
         let exit = walk.exit();
         if best.bound() < exit {
             return true;
@@ -449,7 +529,11 @@ fn walk_cells<const SEGMENT: bool>(
         if exit >= block_exit {
             return false;
         }
-        crossed = Some(walk.advance(ray.origin, ray.inverse, CELL_SIZE));
+        let axis = walk.advance(ray.origin, ray.inverse, CELL_SIZE);
+        fresh = Fresh::Slab {
+            axis,
+            side: walk.step[axis],
+        };
     }
 }
 
