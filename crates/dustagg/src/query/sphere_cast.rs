@@ -217,6 +217,8 @@ fn cast_at<const SEGMENT: bool>(
     // current block (none for the first).
     let mut covered = None;
     let mut entry_axis = None;
+    // The cell walk as it left the last block walked, to go on with in the next one.
+    let mut carried = None;
     loop {
         let exit = blocks.exit();
         let storage = grid.block_storage(blocks.cell);
@@ -228,7 +230,7 @@ fn cast_at<const SEGMENT: bool>(
                 near: grid.near_mask(storage),
             };
             let span = (entered, exit);
-            let entry = (&mut covered, entry_axis);
+            let entry = (&mut covered, entry_axis, &mut carried);
             if walk_cells(grid, &ray, &home, span, entry, &mut cache, best) {
                 return;
             }
@@ -496,20 +498,32 @@ impl<const SEGMENT: bool> Ray<SEGMENT> {
 /// Walks the cells of the active block `home` over the ray parameters `start..block_exit`;
 /// returns true when the best contact is final. Each cell tests only what its neighbourhood
 /// adds to the cells covered before ([`Fresh`]), and a cell with a clear near bit tests
-/// nothing. `covered` is the last cell covered, kept from block to block. (The walk's first
-/// cell can lie in a neighbouring block by rounding; cells and rows outside `home` are looked
-/// up in the grid.)
+/// nothing. `covered` is the last cell covered, kept from block to block, and `carried` the
+/// cell walk as it left the block before: when its next cell lies in `home` (the blocks are
+/// neighbours; cell and block faces are the same planes, `8 x 2.125 = 17` exactly), the walk
+/// goes on from there instead of starting again at `start`. (A walk started again can begin in
+/// a neighbouring block by rounding; cells and rows outside `home` are looked up in the grid.)
 fn walk_cells<const SEGMENT: bool>(
     grid: &SpatialGrid,
     ray: &Ray<SEGMENT>,
     home: &Home,
     (start, block_exit): (Real, Real),
-    (covered, entry_axis): (&mut Option<CellCoord>, Option<usize>),
+    (covered, entry_axis, carried): (&mut Option<CellCoord>, Option<usize>, &mut Option<Walk>),
     cache: &mut BlockCache,
     best: &mut BestHit,
 ) -> bool {
-    let mut walk = Walk::new(ray.origin, ray.direction, ray.inverse, start, CELL_SIZE);
-    let mut fresh = Fresh::at_entry(grid, walk.cell, walk.step, (*covered, entry_axis), cache);
+    let (mut walk, mut fresh) = match carried.take() {
+        Some(walk) if home.contains(walk.cell) => {
+            let fresh = Fresh::at_entry(grid, walk.cell, walk.step, (*covered, None), cache);
+            (walk, fresh)
+        }
+        _ => {
+            let walk = Walk::new(ray.origin, ray.direction, ray.inverse, start, CELL_SIZE);
+            let entry = (*covered, entry_axis);
+            let fresh = Fresh::at_entry(grid, walk.cell, walk.step, entry, cache);
+            (walk, fresh)
+        }
+    };
     loop {
         let c = walk.cell;
         let near = if home.contains(c) {
@@ -527,6 +541,8 @@ fn walk_cells<const SEGMENT: bool>(
             return true;
         }
         if exit >= block_exit {
+            walk.advance(ray.origin, ray.inverse, CELL_SIZE);
+            *carried = Some(walk);
             return false;
         }
         let axis = walk.advance(ray.origin, ray.inverse, CELL_SIZE);
