@@ -427,17 +427,18 @@ impl Fresh {
     ) -> Fresh {
         if let Some(last) = covered {
             let d = [first[0] - last[0], first[1] - last[1], first[2] - last[2]];
-            match d.iter().filter(|&&x| x != 0).count() {
-                0 => return Fresh::Nothing,
-                1 => {
-                    if let Some(axis) = (0..3).find(|&a| d[a] != 0 && d[a].abs() == 1) {
-                        return Fresh::Slab {
-                            axis,
-                            side: d[axis],
-                        };
-                    }
-                }
-                _ => {}
+            let axis = match d.map(i64::abs) {
+                [0, 0, 0] => return Fresh::Nothing,
+                [1, 0, 0] => Some(0),
+                [0, 1, 0] => Some(1),
+                [0, 0, 1] => Some(2),
+                _ => None,
+            };
+            if let Some(axis) = axis {
+                return Fresh::Slab {
+                    axis,
+                    side: d[axis],
+                };
             }
         }
         if let Some(axis) = entry_axis {
@@ -499,7 +500,8 @@ impl<const SEGMENT: bool> Ray<SEGMENT> {
 /// returns true when the best contact is final. Each cell tests only what its neighbourhood
 /// adds to the cells covered before ([`Fresh`]), and a cell with a clear near bit tests
 /// nothing. `covered` is the last cell covered, kept from block to block, and `carried` the
-/// cell walk as it left the block before: when its next cell lies in `home` (the blocks are
+/// cell walk as it left the block before, with what its next cell adds: when that cell lies in
+/// `home` (the blocks are
 /// neighbours; cell and block faces are the same planes, `8 x 2.125 = 17` exactly), the walk
 /// goes on from there instead of starting again at `start`. (A walk started again can begin in
 /// a neighbouring block by rounding; cells and rows outside `home` are looked up in the grid.)
@@ -508,15 +510,12 @@ fn walk_cells<const SEGMENT: bool>(
     ray: &Ray<SEGMENT>,
     home: &Home,
     (start, block_exit): (Real, Real),
-    (covered, entry_axis, carried): (&mut Option<CellCoord>, Option<usize>, &mut Option<Walk>),
+    (covered, entry_axis, carried): (&mut Option<CellCoord>, Option<usize>, &mut Carried),
     cache: &mut BlockCache,
     best: &mut BestHit,
 ) -> bool {
     let (mut walk, mut fresh) = match carried.take() {
-        Some(walk) if home.contains(walk.cell) => {
-            let fresh = Fresh::at_entry(grid, walk.cell, walk.step, (*covered, None), cache);
-            (walk, fresh)
-        }
+        Some((walk, fresh)) if home.contains(walk.cell) => (walk, fresh),
         _ => {
             let walk = Walk::new(ray.origin, ray.direction, ray.inverse, start, CELL_SIZE);
             let entry = (*covered, entry_axis);
@@ -540,18 +539,20 @@ fn walk_cells<const SEGMENT: bool>(
         if best.bound() < exit {
             return true;
         }
-        if exit >= block_exit {
-            walk.advance(ray.origin, ray.inverse, CELL_SIZE);
-            *carried = Some(walk);
-            return false;
-        }
         let axis = walk.advance(ray.origin, ray.inverse, CELL_SIZE);
         fresh = Fresh::Slab {
             axis,
             side: walk.step[axis],
         };
+        if exit >= block_exit {
+            *carried = Some((walk, fresh));
+            return false;
+        }
     }
 }
+
+/// A cell walk that left its block, and what its next cell adds ([`walk_cells`]).
+type Carried = Option<(Walk, Fresh)>;
 
 #[cfg(test)]
 mod tests;
