@@ -11,9 +11,9 @@
 //! filter leaves out only pairs that cannot touch, so each verdict is the one of the full test.
 //!
 //! The verdicts are made beside the in-order commit ([`Verdicts`]): the workers that would
-//! otherwise wait for the commit claim the arrivals one by one and check them, and the commit
-//! reads each verdict when it reaches that arrival (or makes it itself if no worker has claimed
-//! it yet), so the check costs the commit almost nothing on two threads or more.
+//! otherwise wait for the commit claim the arrivals in chunks of 16 and check them, and the
+//! commit reads a chunk's verdicts when it reaches it (or checks the chunk itself if no worker
+//! has claimed it yet), so the check costs the commit almost nothing on two threads or more.
 
 use super::arrival::{Arrival, Trajectory};
 use crate::math::{Point, Real, Vector, CONTACT_DISTANCE};

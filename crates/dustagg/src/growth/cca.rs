@@ -178,18 +178,14 @@ impl CcaGrowth {
                         let event = first_event + first + (g * group + k) as u64;
                         let (trajectories, jumps) =
                             collision(cluster, seed, event, rotation, &walk, width);
-                        stats.collisions += 1;
-                        stats.trajectories += trajectories;
-                        stats.jumps += jumps;
+                        stats += GrowthStats::one_collision(trajectories, jumps);
                     }
                     progress.advance(stats.collisions);
                     stats
                 })
                 .collect();
             for s in level_stats {
-                self.stats.collisions += s.collisions;
-                self.stats.trajectories += s.trajectories;
-                self.stats.jumps += s.jumps;
+                self.stats += s;
             }
             self.next_event += chunk;
         }

@@ -67,6 +67,25 @@ pub struct GrowthStats {
     pub jumps: u64,
 }
 
+impl GrowthStats {
+    /// One collision that stuck after `trajectories` trajectories and `jumps` jumps.
+    pub(crate) fn one_collision(trajectories: u64, jumps: u64) -> Self {
+        Self {
+            collisions: 1,
+            trajectories,
+            jumps,
+        }
+    }
+}
+
+impl std::ops::AddAssign for GrowthStats {
+    fn add_assign(&mut self, other: Self) {
+        self.collisions += other.collisions;
+        self.trajectories += other.trajectories;
+        self.jumps += other.jumps;
+    }
+}
+
 fn is_zero(value: &u64) -> bool {
     *value == 0
 }

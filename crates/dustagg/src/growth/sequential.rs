@@ -122,9 +122,7 @@ impl Growing {
         event: u64,
         pending: bool,
     ) {
-        self.stats.collisions += 1;
-        self.stats.trajectories += trajectories;
-        self.stats.jumps += jumps;
+        self.stats += GrowthStats::one_collision(trajectories, jumps);
         for &p in members {
             if pending {
                 self.target.add_pending(p);
