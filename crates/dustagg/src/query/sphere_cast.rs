@@ -142,8 +142,13 @@ impl Walk {
     /// Ray parameter at which the walk leaves the current cube along `axis`.
     #[inline]
     fn boundary(&self, axis: usize, origin: Point, inverse: Vector, size: Real) -> Real {
-        let face = self.cell[axis] + i64::from(self.step[axis] > 0);
-        (face as Real * size - origin[axis]) * inverse[axis]
+        face_time(
+            self.cell[axis],
+            self.step[axis],
+            origin[axis],
+            inverse[axis],
+            size,
+        )
     }
 
     /// Ray parameter at which the walk leaves the current cube.
@@ -152,20 +157,35 @@ impl Walk {
         self.next[0].min(self.next[1]).min(self.next[2])
     }
 
-    /// Moves to the next cube; returns the axis crossed.
+    /// Moves to the next cube; returns the axis crossed. Each axis has its own branch, with
+    /// constant indices: indexing the walk by a computed axis kept it in memory, and each
+    /// step waited on the store of the one before.
     #[inline]
     fn advance(&mut self, origin: Point, inverse: Vector, size: Real) -> usize {
-        let axis = if self.next[0] <= self.next[1] && self.next[0] <= self.next[2] {
+        let [nx, ny, nz] = self.next;
+        if nx <= ny && nx <= nz {
+            self.cell[0] += self.step[0];
+            self.next[0] = face_time(self.cell[0], self.step[0], origin.x, inverse.x, size);
             0
-        } else if self.next[1] <= self.next[2] {
+        } else if ny <= nz {
+            self.cell[1] += self.step[1];
+            self.next[1] = face_time(self.cell[1], self.step[1], origin.y, inverse.y, size);
             1
         } else {
+            self.cell[2] += self.step[2];
+            self.next[2] = face_time(self.cell[2], self.step[2], origin.z, inverse.z, size);
             2
-        };
-        self.cell[axis] += self.step[axis];
-        self.next[axis] = self.boundary(axis, origin, inverse, size);
-        axis
+        }
     }
+}
+
+/// Ray parameter at which a walk in cube `cell` along one axis, stepping by `step`, leaves it:
+/// where the ray (coordinate `origin`, inverse direction `inverse` on that axis) meets the
+/// cube's far face.
+#[inline(always)]
+fn face_time(cell: i64, step: i64, origin: Real, inverse: Real, size: Real) -> Real {
+    let face = cell + i64::from(step > 0);
+    (face as Real * size - origin) * inverse
 }
 
 /// Casts the sphere with id `projectile` and offers its contacts to `best`.
