@@ -18,7 +18,7 @@
 //! well as the hash map, one load instead of a probe of a table that outgrows the caches.
 
 use crate::math::{floor_to_i64, Point, Real};
-use block::{insert_with_little_slack, Block, DenseBlock, Entry};
+use block::{insert_with_little_slack, Block, DenseBlock, DenseMasks, Entry};
 use dense_index::DenseBlockIndex;
 use rustc_hash::FxHashMap;
 
@@ -95,6 +95,8 @@ pub struct SpatialGrid {
     index_densely: bool,
     blocks: Vec<Block>,
     dense: Vec<DenseBlock>,
+    /// The masks of `dense`, index for index.
+    dense_masks: Vec<DenseMasks>,
     /// Monomers from which a block switches to the dense layout.
     dense_from: usize,
     lower: Point,
@@ -187,6 +189,7 @@ impl SpatialGrid {
             index_densely: false,
             blocks: Vec::new(),
             dense: Vec::new(),
+            dense_masks: Vec::new(),
             dense_from: DENSE_FROM,
             lower: Point::splat(Real::INFINITY),
             upper: Point::splat(Real::NEG_INFINITY),
@@ -314,6 +317,7 @@ impl SpatialGrid {
             + offsets * std::mem::size_of::<u16>()
             + self.blocks.capacity() * std::mem::size_of::<Block>()
             + self.dense.capacity() * std::mem::size_of::<DenseBlock>()
+            + self.dense_masks.capacity() * std::mem::size_of::<DenseMasks>()
             + self.index_of_block.capacity() * (std::mem::size_of::<(u64, u32)>() + 1)
             + self
                 .dense_index
@@ -347,13 +351,14 @@ impl SpatialGrid {
             index,
         };
         if b & DENSE_FLAG != 0 {
-            let block = &mut self.dense[(b & !DENSE_FLAG) as usize];
+            let d = (b & !DENSE_FLAG) as usize;
+            let block = &mut self.dense[d];
             if block.entries.len() >= u16::MAX as usize {
                 return Err(GridFull);
             }
             insert_with_little_slack(&mut block.entries, block.starts[c + 1] as usize, entry);
             block.starts[c + 1..].iter_mut().for_each(|s| *s += 1);
-            block.occupied[c / 64] |= 1 << (c % 64);
+            self.dense_masks[d].occupied[c / 64] |= 1 << (c % 64);
         } else {
             let block = &mut self.blocks[b as usize];
             block.insert(c, entry);
@@ -386,9 +391,9 @@ impl SpatialGrid {
             return;
         };
         if b & DENSE_FLAG != 0 {
-            let block = &self.dense[(b & !DENSE_FLAG) as usize];
-            prefetch_lines(&block.near);
-            prefetch_lines(&block.occupied);
+            let d = (b & !DENSE_FLAG) as usize;
+            let block = &self.dense[d];
+            prefetch_lines(std::slice::from_ref(&self.dense_masks[d]));
             prefetch_lines(&block.starts[c..]);
             prefetch_lines(std::slice::from_ref(&block.entries));
         } else {
@@ -459,10 +464,12 @@ impl SpatialGrid {
         for (cell, start) in starts.iter_mut().enumerate() {
             *start = sparse.start(cell) as u16;
         }
-        let dense = DenseBlock {
-            starts,
+        let masks = DenseMasks {
             near: sparse.near,
             occupied: sparse.occupied,
+        };
+        let dense = DenseBlock {
+            starts,
             entries: std::mem::take(&mut sparse.entries),
         };
         *sparse = Block::default();
@@ -471,6 +478,7 @@ impl SpatialGrid {
             .filter(|&i| i < DENSE_FLAG - 1)
             .expect("SpatialGrid holds at most 2^31 dense blocks");
         self.dense.push(dense);
+        self.dense_masks.push(masks);
         self.index_of_block
             .insert(block_key(block), index | DENSE_FLAG);
         self.record_storage(block, index | DENSE_FLAG);
@@ -507,7 +515,7 @@ impl SpatialGrid {
 
     fn near_mut(&mut self, b: u32) -> &mut [u64; NEAR_WORDS] {
         if b & DENSE_FLAG != 0 {
-            &mut self.dense[(b & !DENSE_FLAG) as usize].near
+            &mut self.dense_masks[(b & !DENSE_FLAG) as usize].near
         } else {
             &mut self.blocks[b as usize].near
         }
@@ -543,7 +551,7 @@ impl SpatialGrid {
     #[inline]
     fn occupied(&self, b: u32) -> &[u64; NEAR_WORDS] {
         if b & DENSE_FLAG != 0 {
-            &self.dense[(b & !DENSE_FLAG) as usize].occupied
+            &self.dense_masks[(b & !DENSE_FLAG) as usize].occupied
         } else {
             &self.blocks[b as usize].occupied
         }
@@ -569,7 +577,7 @@ impl SpatialGrid {
         let bit = local_index(cell);
         let near = match block {
             ABSENT => return false,
-            b if b & DENSE_FLAG != 0 => &self.dense[(b & !DENSE_FLAG) as usize].near,
+            b if b & DENSE_FLAG != 0 => &self.dense_masks[(b & !DENSE_FLAG) as usize].near,
             b => &self.blocks[b as usize].near,
         };
         near[bit / 64] & (1 << (bit % 64)) != 0
@@ -580,7 +588,7 @@ impl SpatialGrid {
     #[inline]
     pub(crate) fn near_mask(&self, b: u32) -> [u64; NEAR_WORDS] {
         if b & DENSE_FLAG != 0 {
-            self.dense[(b & !DENSE_FLAG) as usize].near
+            self.dense_masks[(b & !DENSE_FLAG) as usize].near
         } else {
             self.blocks[b as usize].near
         }

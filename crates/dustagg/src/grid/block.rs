@@ -18,9 +18,9 @@ pub(super) struct Entry {
 /// cells and the start of each occupied cell, so a sparse block costs memory for the cells it
 /// uses only (about 200 bytes plus 2 per occupied cell).
 ///
-/// Both kinds of block begin with their near and occupied masks, side by side: a ray that
-/// crosses a block reads them first, and most of the cells and rows it tests are settled by
-/// them alone.
+/// A sparse block begins with its near and occupied masks, side by side: a ray that crosses
+/// a block reads them first, and most of the cells and rows it tests are settled by them
+/// alone. (A dense block keeps its masks apart, [`DenseMasks`].)
 #[derive(Clone, Debug, Default)]
 #[repr(C)]
 pub(super) struct Block {
@@ -76,16 +76,26 @@ impl Block {
 }
 
 /// A block holding at least `DENSE_FROM` monomers: a direct table of cell starts, read with
-/// one load, at 1 KB per block (a few bytes per monomer at such densities).
+/// one load, at 1 KB per block (a few bytes per monomer at such densities). Its masks live
+/// apart, in [`DenseMasks`].
 #[derive(Clone, Debug)]
-#[repr(C)]
 pub(super) struct DenseBlock {
-    pub(super) near: [u64; NEAR_WORDS],
-    /// Bit `c` is set when local cell `c` holds a monomer.
-    pub(super) occupied: [u64; NEAR_WORDS],
     /// `entries[starts[c] .. starts[c + 1]]` are the monomers of local cell `c`.
     pub(super) starts: [u16; CELLS_PER_BLOCK + 1],
     pub(super) entries: Vec<Entry>,
+}
+
+/// The near and occupied masks of a [`DenseBlock`], two cache lines. They are kept in an
+/// array of their own, in the blocks' order: a ray reads the masks of every block it crosses
+/// and the rest of few, and the masks of all blocks together are small enough to stay in the
+/// last-level cache (7 MB at 10^7 monomers), where the blocks' 1.2 KB records were not.
+#[derive(Clone, Debug)]
+#[repr(C, align(64))]
+pub(super) struct DenseMasks {
+    /// Bit `c` is set when a monomer lies in the 3x3x3 neighbourhood of local cell `c`.
+    pub(super) near: [u64; NEAR_WORDS],
+    /// Bit `c` is set when local cell `c` holds a monomer.
+    pub(super) occupied: [u64; NEAR_WORDS],
 }
 
 /// Inserts `entry` at `at`, growing a full vector by an eighth (at least 8 entries) rather
