@@ -40,22 +40,21 @@ impl DenseBlockIndex {
         Self::with_box(block.map(|b| b - SIDE / 2), [SIDE; 3])
     }
 
-    #[inline]
+    #[inline(always)]
     fn slot(&self, block: CellCoord) -> Option<usize> {
-        let mut at = 0i64;
-        for axis in (0..3).rev() {
-            let d = block[axis].wrapping_sub(self.lower[axis]);
-            if !(0..self.dims[axis]).contains(&d) {
-                return None;
-            }
-            at = at * self.dims[axis] + d;
+        // One unsigned comparison per axis: a block below the box wraps to a large offset.
+        let offset = |axis: usize| block[axis].wrapping_sub(self.lower[axis]) as u64;
+        let (x, y, z) = (offset(0), offset(1), offset(2));
+        let [nx, ny, nz] = self.dims.map(|d| d as u64);
+        if x >= nx || y >= ny || z >= nz {
+            return None;
         }
-        Some(at as usize)
+        Some(((z * ny + y) * nx + x) as usize)
     }
 
     /// The storage of `block`; [`ABSENT`] for a block outside the box, which lies farther
     /// than one cell from every monomer.
-    #[inline]
+    #[inline(always)]
     pub(super) fn get(&self, block: CellCoord) -> u32 {
         self.slot(block).map_or(ABSENT, |s| self.slots[s])
     }
