@@ -87,8 +87,9 @@ pub(super) struct DenseBlock {
 
 /// The near and occupied masks of a [`DenseBlock`], two cache lines. They are kept in an
 /// array of their own, in the blocks' order: a ray reads the masks of every block it crosses
-/// and the rest of few, and the masks of all blocks together are small enough to stay in the
-/// last-level cache (7 MB at 10^7 monomers), where the blocks' 1.2 KB records were not.
+/// and the rest of few, and the masks of all blocks together (7 MB at 10^7 monomers) fit the
+/// last-level cache, where the blocks' 1.2 KB records do not. (No change in speed was
+/// measured at 10^6-10^7 monomers, on a machine whose runs vary by 10-35%.)
 #[derive(Clone, Debug)]
 #[repr(C, align(64))]
 pub(super) struct DenseMasks {
