@@ -6,6 +6,20 @@ use crate::math::random_unit_vector;
 use crate::rng::{event_stream, StreamKind};
 use rand::RngExt;
 
+/// Asserts that the grid's cast gives the brute-force cast over `points`, naming `context`.
+fn assert_agrees(
+    grid: &SpatialGrid,
+    points: &[Point],
+    (origin, direction, max): (Point, Vector, Real),
+    context: impl std::fmt::Display,
+) {
+    assert_eq!(
+        sphere_cast(grid, origin, direction, max),
+        sphere_cast_brute_force(points, origin, direction, max),
+        "{context}"
+    );
+}
+
 #[test]
 fn hits_a_single_sphere_head_on() {
     let grid = SpatialGrid::from_points(&[Point::new(10.0, 0.0, 0.0)]);
@@ -58,10 +72,11 @@ fn compact_grids_agree_with_brute_force() {
             let aim = points[rng.random_range(0..points.len())];
             let origin = aim - direction * (scale * 2.0) + random_unit_vector(&mut rng);
             let max = rng.random_range(0.0..6.0 * scale);
-            assert_eq!(
-                sphere_cast(&grid, origin, direction, max),
-                sphere_cast_brute_force(&points, origin, direction, max),
-                "case {case}"
+            assert_agrees(
+                &grid,
+                &points,
+                (origin, direction, max),
+                format_args!("case {case}"),
             );
         }
     }
@@ -81,10 +96,11 @@ fn agrees_with_brute_force_on_random_clouds() {
             let direction = random_unit_vector(&mut rng);
             let origin = random_unit_vector(&mut rng) * scale * 1.5;
             let max = rng.random_range(0.0..4.0 * scale);
-            assert_eq!(
-                sphere_cast(&grid, origin, direction, max),
-                sphere_cast_brute_force(&points, origin, direction, max),
-                "case {case}"
+            assert_agrees(
+                &grid,
+                &points,
+                (origin, direction, max),
+                format_args!("case {case}"),
             );
         }
     }
@@ -104,10 +120,11 @@ fn clouds_far_from_the_origin_agree_with_brute_force() {
         for _ in 0..50 {
             let direction = random_unit_vector(&mut rng);
             let origin = shift - direction * 60.0 + random_unit_vector(&mut rng) * 35.0;
-            assert_eq!(
-                sphere_cast(&grid, origin, direction, 200.0),
-                sphere_cast_brute_force(&points, origin, direction, 200.0),
-                "case {case}"
+            assert_agrees(
+                &grid,
+                &points,
+                (origin, direction, 200.0),
+                format_args!("case {case}"),
             );
         }
     }
@@ -138,10 +155,11 @@ fn grazing_rays_and_contacts_at_the_segment_end_agree_with_brute_force() {
                 // Head-on, the segment ending 1e-9 before or after the contact.
                 (c - direction * 5.0, 3.0 + eps)
             };
-            assert_eq!(
-                sphere_cast(&grid, origin, direction, max),
-                sphere_cast_brute_force(&points, origin, direction, max),
-                "shift {shift}, ray {k}"
+            assert_agrees(
+                &grid,
+                &points,
+                (origin, direction, max),
+                format_args!("shift {shift}, ray {k}"),
             );
         }
     }
@@ -156,10 +174,7 @@ fn axis_aligned_rays_agree_with_brute_force() {
     for axis in [Vector::X, -Vector::X, Vector::Y, -Vector::Z] {
         for k in 0..40 {
             let origin = Point::new(k as f64 * 5.1 - 10.0, -30.0 * axis.y, 30.0 * axis.z);
-            assert_eq!(
-                sphere_cast(&grid, origin, axis, 1e3),
-                sphere_cast_brute_force(&points, origin, axis, 1e3)
-            );
+            assert_agrees(&grid, &points, (origin, axis, 1e3), "");
         }
     }
 }
