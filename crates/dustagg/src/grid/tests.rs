@@ -81,3 +81,22 @@ fn positions_come_back_in_insertion_order_without_a_copy() {
     assert_eq!(positions, points.to_vec());
     assert_eq!(positions.as_ptr(), before);
 }
+
+#[test]
+fn a_full_block_is_an_error_not_an_overflow() {
+    // Every point in one cell: a block holds at most `u16::MAX` entries (its cell table is
+    // of `u16`).
+    let mut grid = SpatialGrid::new_compact();
+    let p = Point::new(1.0, 1.0, 1.0);
+    for i in 0..u16::MAX as u32 {
+        assert_eq!(grid.try_insert(p), Ok(i));
+    }
+    assert_eq!(grid.try_insert(p), Err(GridFull));
+    // Other blocks still take points, and queries see every point stored.
+    let q = p + Point::new(0.0, 0.0, 3.0 * BLOCK_SIZE);
+    assert_eq!(grid.try_insert(q), Ok(u16::MAX as u32));
+    let mut count = 0;
+    grid.for_each_within(p, 0.1, |_, _| count += 1);
+    assert_eq!(count, u16::MAX as usize);
+    assert_eq!(grid.nearest_within(q, 0.1), Some((u16::MAX as u32, 0.0)));
+}
