@@ -547,6 +547,16 @@ impl SpatialGrid {
         index
     }
 
+    /// The near mask of block storage `b` (not [`ABSENT`]).
+    #[inline]
+    fn near(&self, b: u32) -> &[u64; NEAR_WORDS] {
+        if b & DENSE_FLAG != 0 {
+            &self.dense_masks[(b & !DENSE_FLAG) as usize].near
+        } else {
+            &self.blocks[b as usize].near
+        }
+    }
+
     /// The occupied mask of block storage `b` (not [`ABSENT`]).
     #[inline]
     fn occupied(&self, b: u32) -> &[u64; NEAR_WORDS] {
@@ -575,23 +585,14 @@ impl SpatialGrid {
     pub(crate) fn cell_is_near(&self, cell: CellCoord, cache: &mut BlockCache) -> bool {
         let block = self.block_index(cell, cache);
         let bit = local_index(cell);
-        let near = match block {
-            ABSENT => return false,
-            b if b & DENSE_FLAG != 0 => &self.dense_masks[(b & !DENSE_FLAG) as usize].near,
-            b => &self.blocks[b as usize].near,
-        };
-        near[bit / 64] & (1 << (bit % 64)) != 0
+        block != ABSENT && self.near(block)[bit / 64] & (1 << (bit % 64)) != 0
     }
 
     /// A copy of the near mask of block storage `b` (not [`ABSENT`]), for a ray that walks
     /// the cells of that block.
     #[inline]
     pub(crate) fn near_mask(&self, b: u32) -> [u64; NEAR_WORDS] {
-        if b & DENSE_FLAG != 0 {
-            self.dense_masks[(b & !DENSE_FLAG) as usize].near
-        } else {
-            self.blocks[b as usize].near
-        }
+        *self.near(b)
     }
 
     /// [`SpatialGrid::for_each_coarse_in_row`] for a row that lies inside block `block`, of

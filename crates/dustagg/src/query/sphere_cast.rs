@@ -522,8 +522,9 @@ impl<const SEGMENT: bool> Ray<SEGMENT> {
 /// nothing. `covered` is the last cell covered, kept from block to block, and `carried` the
 /// cell walk as it left the block before, with what its next cell adds: when that cell lies in
 /// `home` (the blocks are neighbours; cell and block faces are the same planes,
-/// `8 x 2.125 = 17` exactly), the walk goes on from there instead of starting again at `start`. (A walk started again can begin in
-/// a neighbouring block by rounding; cells and rows outside `home` are looked up in the grid.)
+/// `8 x 2.125 = 17` exactly), the walk goes on from there instead of starting again at
+/// `start`. (A walk started again can begin in a neighbouring block by rounding; cells and
+/// rows outside `home` are looked up in the grid.)
 fn walk_cells<const SEGMENT: bool>(
     grid: &SpatialGrid,
     ray: &Ray<SEGMENT>,
