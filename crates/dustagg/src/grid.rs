@@ -657,7 +657,7 @@ impl SpatialGrid {
     ) {
         let x = cell[0] & (BLOCK_CELLS - 1);
         if x == 0 || x == BLOCK_CELLS - 1 {
-            for dx in -1..=1 {
+            for dx in [-1, 0, 1] {
                 self.for_each_coarse_in_cell([cell[0] + dx, cell[1], cell[2]], cache, &mut visit);
             }
             return;

@@ -89,9 +89,10 @@ fn clip_to_bounds(
             }
             continue;
         }
+        // Finite differences times a finite inverse: never NaN.
         let (a, b) = ((lower[axis] - o) * inv, (upper[axis] - o) * inv);
-        t_in = Real::max(t_in, a.min(b));
-        t_out = Real::min(t_out, a.max(b));
+        t_in = later(t_in, earlier(a, b));
+        t_out = earlier(t_out, later(a, b));
     }
     if t_in > t_out {
         return None;
@@ -106,7 +107,10 @@ fn clip_to_bounds(
         return None;
     }
     let half_chord = discriminant.sqrt();
-    let (t_in, t_out) = (t_in.max(-b - half_chord), t_out.min(-b + half_chord));
+    let (t_in, t_out) = (
+        later(t_in, -b - half_chord),
+        earlier(t_out, -b + half_chord),
+    );
     (t_in <= t_out).then_some((t_in, t_out))
 }
 
@@ -130,8 +134,10 @@ impl Walk {
             step: [0; 3],
             next: [Real::INFINITY; 3],
         };
+        // An axis whose inverse is infinite (a zero or subnormal component) is never crossed,
+        // as in `clip_to_bounds`: so every face time is finite or infinite, never NaN.
         for axis in 0..3 {
-            if direction[axis] != 0.0 {
+            if inverse[axis].is_finite() {
                 walk.step[axis] = if direction[axis] > 0.0 { 1 } else { -1 };
                 walk.next[axis] = walk.boundary(axis, origin, inverse, size);
             }
@@ -154,7 +160,7 @@ impl Walk {
     /// Ray parameter at which the walk leaves the current cube.
     #[inline]
     fn exit(&self) -> Real {
-        self.next[0].min(self.next[1]).min(self.next[2])
+        earlier(earlier(self.next[0], self.next[1]), self.next[2])
     }
 
     /// Moves to the next cube; returns the axis crossed. Each axis has its own branch, with
@@ -176,6 +182,28 @@ impl Walk {
             self.next[2] = face_time(self.cell[2], self.step[2], origin.z, inverse.z, size);
             2
         }
+    }
+}
+
+/// The smaller of two ray parameters that are never NaN, as one `minsd`: `f64::min` also
+/// settles NaN, with four more instructions each time, and a walk step takes two (4% of a BPCA
+/// run's instructions).
+#[inline(always)]
+fn earlier(a: Real, b: Real) -> Real {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
+/// The larger of two ray parameters that are never NaN ([`earlier`]).
+#[inline(always)]
+fn later(a: Real, b: Real) -> Real {
+    if a > b {
+        a
+    } else {
+        b
     }
 }
 
@@ -255,7 +283,7 @@ fn cast_at<const SEGMENT: bool>(
                 return;
             }
         }
-        if exit >= best.bound().min(t_out) {
+        if exit >= earlier(best.bound(), t_out) {
             return;
         }
         entry_axis = Some(blocks.advance(origin, inverse, BLOCK_SIZE));
@@ -476,7 +504,8 @@ impl Fresh {
 }
 
 impl<const SEGMENT: bool> Ray<SEGMENT> {
-    /// Tests what `fresh` says the neighbourhood of cell `c` adds.
+    /// Tests what `fresh` says the neighbourhood of cell `c` adds. (The offsets are arrays:
+    /// iterating `-1..=1` cost more instructions, and `-1..2` more still.)
     fn test_fresh(
         &self,
         grid: &SpatialGrid,
@@ -490,8 +519,8 @@ impl<const SEGMENT: bool> Ray<SEGMENT> {
             Fresh::Nothing => {}
             Fresh::Slab { axis: 0, side } => {
                 let x = c[0] + side;
-                for dz in -1..=1 {
-                    for dy in -1..=1 {
+                for dz in [-1, 0, 1] {
+                    for dy in [-1, 0, 1] {
                         self.test_cell_from(grid, home, [x, c[1] + dy, c[2] + dz], cache, best);
                     }
                 }
@@ -500,14 +529,14 @@ impl<const SEGMENT: bool> Ray<SEGMENT> {
                 let other = 3 - axis;
                 let mut row = c;
                 row[axis] += side;
-                for d in -1..=1 {
+                for d in [-1, 0, 1] {
                     row[other] = c[other] + d;
                     self.test_row_from(grid, home, row, cache, best);
                 }
             }
             Fresh::Whole => {
-                for dz in -1..=1 {
-                    for dy in -1..=1 {
+                for dz in [-1, 0, 1] {
+                    for dy in [-1, 0, 1] {
                         self.test_row_from(grid, home, [c[0], c[1] + dy, c[2] + dz], cache, best);
                     }
                 }

@@ -178,3 +178,34 @@ fn axis_aligned_rays_agree_with_brute_force() {
         }
     }
 }
+
+/// A direction with a subnormal component, whose inverse overflows to infinity, from a start on
+/// a cell face: that axis is walked as one the ray does not move along (a face time of
+/// `0 * inf` would be NaN), and the hits are those of the brute-force cast.
+#[test]
+fn rays_with_a_subnormal_component_agree_with_brute_force() {
+    let points: Vec<Point> = (0..40)
+        .map(|i| Point::new(3.0 * i as f64, 1.5 * (i % 3) as f64, -0.5))
+        .collect();
+    let grid = SpatialGrid::from_points(&points);
+    let tiny = 1e-310;
+    assert!(tiny > 0.0 && (1.0 / tiny as Real).is_infinite());
+    for (d, direction) in [
+        Vector::new(1.0, -tiny, 0.0),
+        Vector::new(-1.0, tiny, 0.0),
+        Vector::new(1.0, 0.0, -tiny),
+        Vector::new(-1.0, -tiny, tiny),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        for k in 0..30 {
+            // y on the cell faces 0, 2.125, 4.25 and between them.
+            let y = [0.0, CELL_SIZE, 2.0 * CELL_SIZE, 1.0][k % 4];
+            let x = if direction.x > 0.0 { -20.0 } else { 140.0 };
+            let origin = Point::new(x, y, [-0.5, 0.0, 1.25][k % 3]);
+            let context = format!("direction {d}, start {k}");
+            assert_agrees(&grid, &points, (origin, direction, 1e3), context);
+        }
+    }
+}
