@@ -572,9 +572,14 @@ fn walk_cells<const SEGMENT: bool>(
             (walk, fresh)
         }
     };
+    // Once the walk is in `home` it stays there until it returns: a step out of `home` crosses
+    // a block face, whose time is the block walk's own for that face (the same plane, the same
+    // arithmetic), so it is at least `block_exit`.
+    let mut inside = home.contains(walk.cell);
     loop {
         let c = walk.cell;
-        let near = if home.contains(c) {
+        debug_assert_eq!(inside, home.contains(c));
+        let near = if inside {
             let bit = local_index(c);
             home.near[bit / 64] & (1 << (bit % 64)) != 0
         } else {
@@ -596,6 +601,9 @@ fn walk_cells<const SEGMENT: bool>(
         if exit >= block_exit {
             *carried = Some((walk, fresh));
             return false;
+        }
+        if !inside {
+            inside = home.contains(walk.cell);
         }
     }
 }
