@@ -9,7 +9,9 @@
 //! a few kilobytes), so a cell, and a row of three cells along x, is one contiguous run: a
 //! query reads memory in runs instead of chasing pointers. Sparse blocks (fluffy aggregates)
 //! find a cell's run through a bitmask of occupied cells; blocks of at least `DENSE_FROM`
-//! monomers keep a direct table of cell starts. Each block also keeps one *near* bit
+//! monomers keep, for each z-plane of 64 cells, one cache line with the plane's occupied
+//! bits, a 4-bit count per cell and the start of each row of 8 cells, so that a row's run is
+//! found from that line alone. Each block also keeps one *near* bit
 //! per cell, set when a monomer lies in the cell's 3x3x3 neighbourhood: ray casts skip absent
 //! blocks and cells whose bit is clear, which makes empty space cheap to cross. An occupied bit
 //! per cell settles an empty row of a query without reading the cell table.
@@ -18,7 +20,7 @@
 //! well as the hash map, one load instead of a probe of a table that outgrows the caches.
 
 use crate::math::{floor_to_i64, Point, Real};
-use block::{insert_with_little_slack, Block, DenseBlock, DenseMasks, Entry};
+use block::{insert_with_little_slack, Block, DenseBlock, DenseMasks, DensePlane, Entry, MAX_DENSE_CELL};
 use dense_index::DenseBlockIndex;
 use rustc_hash::FxHashMap;
 
@@ -95,8 +97,10 @@ pub struct SpatialGrid {
     index_densely: bool,
     blocks: Vec<Block>,
     dense: Vec<DenseBlock>,
-    /// The masks of `dense`, index for index.
+    /// The near masks of `dense`, index for index.
     dense_masks: Vec<DenseMasks>,
+    /// The cell tables of `dense`, plane by plane, index for index.
+    dense_planes: Vec<[DensePlane; NEAR_WORDS]>,
     /// Monomers from which a block switches to the dense layout.
     dense_from: usize,
     lower: Point,
@@ -190,6 +194,7 @@ impl SpatialGrid {
             blocks: Vec::new(),
             dense: Vec::new(),
             dense_masks: Vec::new(),
+            dense_planes: Vec::new(),
             dense_from: DENSE_FROM,
             lower: Point::splat(Real::INFINITY),
             upper: Point::splat(Real::NEG_INFINITY),
@@ -318,6 +323,7 @@ impl SpatialGrid {
             + self.blocks.capacity() * std::mem::size_of::<Block>()
             + self.dense.capacity() * std::mem::size_of::<DenseBlock>()
             + self.dense_masks.capacity() * std::mem::size_of::<DenseMasks>()
+            + self.dense_planes.capacity() * std::mem::size_of::<[DensePlane; NEAR_WORDS]>()
             + self.index_of_block.capacity() * (std::mem::size_of::<(u64, u32)>() + 1)
             + self
                 .dense_index
@@ -350,17 +356,29 @@ impl SpatialGrid {
             offset: [offset.x as f32, offset.y as f32, offset.z as f32],
             index,
         };
+        if b & DENSE_FLAG != 0
+            && self.dense_planes[(b & !DENSE_FLAG) as usize][c / 64].count(c % 64) == MAX_DENSE_CELL
+        {
+            b = self.make_sparse(block_of_cell(cell), b);
+        }
         if b & DENSE_FLAG != 0 {
             let d = (b & !DENSE_FLAG) as usize;
             let block = &mut self.dense[d];
             if block.entries.len() >= u16::MAX as usize {
                 return Err(GridFull);
             }
-            insert_with_little_slack(&mut block.entries, block.starts[c + 1] as usize, entry);
-            block.starts[c + 1..].iter_mut().for_each(|s| *s += 1);
-            self.dense_masks[d].occupied[c / 64] |= 1 << (c % 64);
+            let (z, j) = (c / 64, c % 64);
+            let planes = &mut self.dense_planes[d];
+            let end = planes[z].run(j / 8, 0, j % 8 + 1).end;
+            insert_with_little_slack(&mut block.entries, end, entry);
+            planes[z].add(j);
+            planes[z].shift_rows_from(j / 8 + 1);
+            planes[z + 1..].iter_mut().for_each(DensePlane::shift_all_rows);
         } else {
             let block = &mut self.blocks[b as usize];
+            if block.entries.len() >= u16::MAX as usize {
+                return Err(GridFull);
+            }
             block.insert(c, entry);
             if block.entries.len() >= self.dense_from {
                 b = self.make_dense(block_of_cell(cell), b);
@@ -384,7 +402,7 @@ impl SpatialGrid {
     }
 
     /// The first of two steps of [`SpatialGrid::prefetch_insert`], made further ahead: asks
-    /// for the block's masks, its cell table from `p`'s cell on and its entry vector's
+    /// for the block's near mask, its cell table from `p`'s plane on and its entry vector's
     /// header, so that the second step reads them without waiting. A hint only.
     pub(crate) fn prefetch_insert_early(&self, p: Point) {
         let Some((b, c)) = self.stored_cell_of(p) else {
@@ -392,10 +410,9 @@ impl SpatialGrid {
         };
         if b & DENSE_FLAG != 0 {
             let d = (b & !DENSE_FLAG) as usize;
-            let block = &self.dense[d];
             prefetch_lines(std::slice::from_ref(&self.dense_masks[d]));
-            prefetch_lines(&block.starts[c..]);
-            prefetch_lines(std::slice::from_ref(&block.entries));
+            prefetch_lines(&self.dense_planes[d][c / 64..]);
+            prefetch_lines(std::slice::from_ref(&self.dense[d]));
         } else {
             let block = &self.blocks[b as usize];
             prefetch_lines(std::slice::from_ref(block));
@@ -411,9 +428,9 @@ impl SpatialGrid {
             return;
         };
         if b & DENSE_FLAG != 0 {
-            let block = &self.dense[(b & !DENSE_FLAG) as usize];
-            prefetch_lines(&block.starts[c..]);
-            prefetch_lines(&block.entries[block.starts[c] as usize..]);
+            let d = (b & !DENSE_FLAG) as usize;
+            let (plane, j) = (&self.dense_planes[d][c / 64], c % 64);
+            prefetch_lines(&self.dense[d].entries[plane.run(j / 8, 0, j % 8).end..]);
         } else {
             let block = &self.blocks[b as usize];
             prefetch_lines(&block.entries[block.start(c)..]);
@@ -458,18 +475,15 @@ impl SpatialGrid {
 
     /// Moves sparse block `b` (at block coordinates `block`) to dense storage and returns its
     /// new storage index.
+    /// A block with a cell of more than [`MAX_DENSE_CELL`] monomers (heavily overlapping
+    /// input) stays sparse, and `b` is returned.
     fn make_dense(&mut self, block: CellCoord, b: u32) -> u32 {
         let sparse = &mut self.blocks[b as usize];
-        let mut starts = [0u16; CELLS_PER_BLOCK + 1];
-        for (cell, start) in starts.iter_mut().enumerate() {
-            *start = sparse.start(cell) as u16;
-        }
-        let masks = DenseMasks {
-            near: sparse.near,
-            occupied: sparse.occupied,
+        let Some(planes) = sparse.dense_planes() else {
+            return b;
         };
+        let masks = DenseMasks { near: sparse.near };
         let dense = DenseBlock {
-            starts,
             entries: std::mem::take(&mut sparse.entries),
         };
         *sparse = Block::default();
@@ -479,10 +493,42 @@ impl SpatialGrid {
             .expect("SpatialGrid holds at most 2^31 dense blocks");
         self.dense.push(dense);
         self.dense_masks.push(masks);
+        self.dense_planes.push(planes);
         self.index_of_block
             .insert(block_key(block), index | DENSE_FLAG);
         self.record_storage(block, index | DENSE_FLAG);
         index | DENSE_FLAG
+    }
+
+    /// Moves dense block `b` (at block coordinates `block`), one of whose cells is full, to
+    /// sparse storage for good (it stays crowded), and returns its new storage index. Its
+    /// dense slot is left empty. Only heavily overlapping input comes here.
+    fn make_sparse(&mut self, block: CellCoord, b: u32) -> u32 {
+        let d = (b & !DENSE_FLAG) as usize;
+        let planes = std::mem::take(&mut self.dense_planes[d]);
+        let mut sparse = Block {
+            near: self.dense_masks[d].near,
+            entries: std::mem::take(&mut self.dense[d].entries),
+            ..Block::default()
+        };
+        let mut occupied_before = 0;
+        for (z, plane) in planes.iter().enumerate() {
+            sparse.occupied[z] = plane.occupied;
+            sparse.rank_base[z] = occupied_before;
+            occupied_before += plane.occupied.count_ones() as u16;
+            for j in (0..64).filter(|&j| plane.occupied & (1 << j) != 0) {
+                sparse.offsets.push(plane.run(j / 8, 0, j % 8).end as u16);
+            }
+        }
+        self.dense_masks[d].near = [0; NEAR_WORDS];
+        let index = u32::try_from(self.blocks.len())
+            .ok()
+            .filter(|&i| i < DENSE_FLAG)
+            .expect("SpatialGrid holds at most 2^31 sparse blocks");
+        self.blocks.push(sparse);
+        self.index_of_block.insert(block_key(block), index);
+        self.record_storage(block, index);
+        index
     }
 
     /// Keeps the dense index in step with the hash map: `block` has storage `storage`.
@@ -557,13 +603,13 @@ impl SpatialGrid {
         }
     }
 
-    /// The occupied mask of block storage `b` (not [`ABSENT`]).
+    /// Word `word` (z-plane) of the occupied mask of block storage `b` (not [`ABSENT`]).
     #[inline]
-    fn occupied(&self, b: u32) -> &[u64; NEAR_WORDS] {
+    fn occupied(&self, b: u32, word: usize) -> u64 {
         if b & DENSE_FLAG != 0 {
-            &self.dense_masks[(b & !DENSE_FLAG) as usize].occupied
+            self.dense_planes[(b & !DENSE_FLAG) as usize][word].occupied
         } else {
-            &self.blocks[b as usize].occupied
+            self.blocks[b as usize].occupied[word]
         }
     }
 
@@ -607,7 +653,7 @@ impl SpatialGrid {
         visit: impl FnMut(u32, Point),
     ) {
         debug_assert!((1..=6).contains(&(middle % 8)));
-        if self.occupied(b)[middle / 64] & (0b111 << (middle % 64 - 1)) == 0 {
+        if self.occupied(b, middle / 64) & (0b111 << (middle % 64 - 1)) == 0 {
             return;
         }
         self.visit_run(b, block, middle - 1, middle + 2, visit);
@@ -623,7 +669,7 @@ impl SpatialGrid {
         c: usize,
         visit: impl FnMut(u32, Point),
     ) {
-        if self.occupied(b)[c / 64] & (1 << (c % 64)) == 0 {
+        if self.occupied(b, c / 64) & (1 << (c % 64)) == 0 {
             return;
         }
         self.visit_run(b, block, c, c + 1, visit);
@@ -640,7 +686,7 @@ impl SpatialGrid {
     ) {
         let block = self.block_index(cell, cache);
         let c = local_index(cell);
-        if block == ABSENT || self.occupied(block)[c / 64] & (1 << (c % 64)) == 0 {
+        if block == ABSENT || self.occupied(block, c / 64) & (1 << (c % 64)) == 0 {
             return;
         }
         self.visit_run(block, block_of_cell(cell), c, c + 1, visit);
@@ -665,7 +711,7 @@ impl SpatialGrid {
         let block = self.block_index(cell, cache);
         let c = local_index(cell);
         // The three cells share one word of the occupied mask (x varies fastest in it).
-        if block == ABSENT || self.occupied(block)[c / 64] & (0b111 << (c % 64 - 1)) == 0 {
+        if block == ABSENT || self.occupied(block, c / 64) & (0b111 << (c % 64 - 1)) == 0 {
             return;
         }
         self.visit_run(block, block_of_cell(cell), c - 1, c + 2, visit);
@@ -688,8 +734,13 @@ impl SpatialGrid {
         let run = match b {
             ABSENT => return,
             b if b & DENSE_FLAG != 0 => {
-                let block = &self.dense[(b & !DENSE_FLAG) as usize];
-                &block.entries[block.starts[first_cell] as usize..block.starts[end_cell] as usize]
+                // Every caller's cells lie in one row.
+                debug_assert_eq!(first_cell / 8, (end_cell - 1) / 8);
+                let d = (b & !DENSE_FLAG) as usize;
+                let plane = &self.dense_planes[d][first_cell / 64];
+                let row = (first_cell % 64) / 8;
+                let (x0, x1) = (first_cell % 8, (end_cell - 1) % 8 + 1);
+                &self.dense[d].entries[plane.run(row, x0, x1)]
             }
             b => {
                 let block = &self.blocks[b as usize];

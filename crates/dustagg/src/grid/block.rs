@@ -56,6 +56,39 @@ impl Block {
             .map_or(self.entries.len(), |&o| o as usize)
     }
 
+    /// The cell tables of this block in the dense layout, plane by plane; `None` when a cell
+    /// holds more than [`MAX_DENSE_CELL`] monomers.
+    pub(super) fn dense_planes(&self) -> Option<[DensePlane; NEAR_WORDS]> {
+        let mut planes = [DensePlane::default(); NEAR_WORDS];
+        let mut rank = 0;
+        for (z, plane) in planes.iter_mut().enumerate() {
+            plane.occupied = self.occupied[z];
+            let mut cells = self.occupied[z];
+            while cells != 0 {
+                let j = cells.trailing_zeros() as usize;
+                cells &= cells - 1;
+                let end = self
+                    .offsets
+                    .get(rank + 1)
+                    .map_or(self.entries.len(), |&o| o as usize);
+                let count = end - self.offsets[rank] as usize;
+                if count > MAX_DENSE_CELL {
+                    return None;
+                }
+                plane.counts[j / 16] |= (count as u64) << (4 * (j % 16));
+                rank += 1;
+            }
+        }
+        let mut before = 0;
+        for plane in &mut planes {
+            for y in 0..8 {
+                plane.row_starts[y] = before as u16;
+                before += nibble_sum(plane.row_counts(y));
+            }
+        }
+        Some(planes)
+    }
+
     /// Inserts an entry at the end of local cell `c`'s run.
     pub(super) fn insert(&mut self, c: usize, entry: Entry) {
         let rank = self.rank(c);
@@ -75,28 +108,100 @@ impl Block {
     }
 }
 
-/// A block holding at least `DENSE_FROM` monomers: a direct table of cell starts, read with
-/// one load, at 1 KB per block (a few bytes per monomer at such densities). Its masks live
-/// apart, in [`DenseMasks`].
+/// A block holding at least `DENSE_FROM` monomers: its entries, sorted by cell. Where each
+/// cell's run begins is in the block's [`DensePlane`]s, its near mask in [`DenseMasks`]; each
+/// of the three lives in an array of its own, index for index.
 #[derive(Clone, Debug)]
 pub(super) struct DenseBlock {
-    /// `entries[starts[c] .. starts[c + 1]]` are the monomers of local cell `c`.
-    pub(super) starts: [u16; CELLS_PER_BLOCK + 1],
     pub(super) entries: Vec<Entry>,
 }
 
-/// The near and occupied masks of a [`DenseBlock`], two cache lines. They are kept in an
-/// array of their own, in the blocks' order: a ray reads the masks of every block it crosses
-/// and the rest of few, and the masks of all blocks together (7 MB at 10^7 monomers) fit the
-/// last-level cache, where the blocks' 1.2 KB records do not. (No change in speed was
-/// measured at 10^6-10^7 monomers, on a machine whose runs vary by 10-35%.)
+/// The cell table of one z-plane (64 cells, `x + 8 y`) of a dense block, in one cache line:
+/// which cells hold a monomer, how many each holds (4 bits a cell), and where each of its
+/// rows of 8 cells begins in the block's entries. A query of a row or a cell reads this line
+/// and the entries, and nothing else of the block; a table of cell starts (1 KB a block, the
+/// layout before) put another line between them, one that a grid too large for the caches
+/// mostly had to fetch from memory.
+#[derive(Clone, Copy, Debug, Default)]
+#[repr(C, align(64))]
+pub(super) struct DensePlane {
+    /// Bit `j` is set when cell `j` of the plane holds a monomer.
+    pub(super) occupied: u64,
+    /// The monomers of cell `j` are bits `4 (j % 16) ..` of `counts[j / 16]`.
+    counts: [u64; 4],
+    /// Index in the block's entries of the first monomer of each row `y`.
+    row_starts: [u16; 8],
+}
+
+/// Most monomers a cell of a dense block holds (4 bits). Unit spheres that do not overlap
+/// put at most 8 centres in a cell of edge `2.125 < 2 x 2 / sqrt 3`; only heavily overlapping
+/// input needs more, and its block stays sparse.
+pub(super) const MAX_DENSE_CELL: usize = 15;
+
+/// The sum of the eight 4-bit counts packed in `v`.
+#[inline(always)]
+fn nibble_sum(v: u32) -> usize {
+    let pairs = (v & 0x0F0F_0F0F) + ((v >> 4) & 0x0F0F_0F0F);
+    (pairs.wrapping_mul(0x0101_0101) >> 24) as usize
+}
+
+impl DensePlane {
+    /// The counts of row `y`, one nibble a cell.
+    #[inline(always)]
+    fn row_counts(&self, y: usize) -> u32 {
+        (self.counts[y / 2] >> (32 * (y % 2))) as u32
+    }
+
+    /// The entries of cells `x0 .. x1` of row `y` (`x0 <= x1 <= 8`), as a range of the
+    /// block's entries.
+    #[inline(always)]
+    pub(super) fn run(&self, y: usize, x0: usize, x1: usize) -> std::ops::Range<usize> {
+        let counts = self.row_counts(y);
+        let below = |x: usize| ((1u64 << (4 * x)) - 1) as u32;
+        let start = self.row_starts[y] as usize + nibble_sum(counts & below(x0));
+        start..start + nibble_sum(counts & below(x1) & !below(x0))
+    }
+
+    /// Monomers in cell `j` of the plane.
+    #[inline(always)]
+    pub(super) fn count(&self, j: usize) -> usize {
+        ((self.counts[j / 16] >> (4 * (j % 16))) & 0xF) as usize
+    }
+
+    /// Records one more monomer in cell `j` (which holds fewer than [`MAX_DENSE_CELL`]).
+    #[inline]
+    pub(super) fn add(&mut self, j: usize) {
+        debug_assert!(self.count(j) < MAX_DENSE_CELL);
+        self.counts[j / 16] += 1 << (4 * (j % 16));
+        self.occupied |= 1 << j;
+    }
+
+    /// Shifts the starts of rows `y..` of the plane by one entry. (The loop runs over all
+    /// eight rows, one vector addition, rather than over a slice of variable length.)
+    #[inline]
+    pub(super) fn shift_rows_from(&mut self, y: usize) {
+        for (row, start) in self.row_starts.iter_mut().enumerate() {
+            *start += u16::from(row >= y);
+        }
+    }
+
+    /// Shifts the starts of every row of the plane by one entry.
+    #[inline]
+    pub(super) fn shift_all_rows(&mut self) {
+        self.row_starts.iter_mut().for_each(|s| *s += 1);
+    }
+
+}
+
+/// The near mask of a [`DenseBlock`], one cache line. The masks are kept in an array of their
+/// own, in the blocks' order: a ray reads the mask of every block it crosses and the rest of
+/// few, and the masks of all blocks together (4 MB at 10^7 monomers) fit the last-level
+/// cache.
 #[derive(Clone, Debug)]
 #[repr(C, align(64))]
 pub(super) struct DenseMasks {
     /// Bit `c` is set when a monomer lies in the 3x3x3 neighbourhood of local cell `c`.
     pub(super) near: [u64; NEAR_WORDS],
-    /// Bit `c` is set when local cell `c` holds a monomer.
-    pub(super) occupied: [u64; NEAR_WORDS],
 }
 
 /// Inserts `entry` at `at`, growing a full vector by an eighth (at least 8 entries) rather
