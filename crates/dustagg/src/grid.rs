@@ -20,7 +20,9 @@
 //! well as the hash map, one load instead of a probe of a table that outgrows the caches.
 
 use crate::math::{floor_to_i64, Point, Real};
-use block::{insert_with_little_slack, Block, DenseBlock, DenseMasks, DensePlane, Entry, MAX_DENSE_CELL};
+use block::{
+    insert_with_little_slack, Block, DenseBlock, DenseMasks, DensePlane, Entry, MAX_DENSE_CELL,
+};
 use dense_index::DenseBlockIndex;
 use rustc_hash::FxHashMap;
 
@@ -373,7 +375,9 @@ impl SpatialGrid {
             insert_with_little_slack(&mut block.entries, end, entry);
             planes[z].add(j);
             planes[z].shift_rows_from(j / 8 + 1);
-            planes[z + 1..].iter_mut().for_each(DensePlane::shift_all_rows);
+            planes[z + 1..]
+                .iter_mut()
+                .for_each(DensePlane::shift_all_rows);
         } else {
             let block = &mut self.blocks[b as usize];
             if block.entries.len() >= u16::MAX as usize {
@@ -474,8 +478,7 @@ impl SpatialGrid {
     }
 
     /// Moves sparse block `b` (at block coordinates `block`) to dense storage and returns its
-    /// new storage index.
-    /// A block with a cell of more than [`MAX_DENSE_CELL`] monomers (heavily overlapping
+    /// new storage index. A block with a cell of more than [`MAX_DENSE_CELL`] monomers (heavily overlapping
     /// input) stays sparse, and `b` is returned.
     fn make_dense(&mut self, block: CellCoord, b: u32) -> u32 {
         let sparse = &mut self.blocks[b as usize];

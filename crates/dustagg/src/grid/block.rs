@@ -190,7 +190,6 @@ impl DensePlane {
     pub(super) fn shift_all_rows(&mut self) {
         self.row_starts.iter_mut().for_each(|s| *s += 1);
     }
-
 }
 
 /// The near mask of a [`DenseBlock`], one cache line. The masks are kept in an array of their
