@@ -1,3 +1,4 @@
+use super::block::MAX_DENSE_CELL;
 use super::*;
 
 #[test]

@@ -1,0 +1,264 @@
+//! Insertion into a [`SpatialGrid`]: a monomer's entry in its block, the near bits of its
+//! neighbourhood, the prefetches of the serial commit, and the moves of a block between the
+//! sparse and dense layouts.
+
+use super::block::{
+    insert_with_little_slack, Block, DenseBlock, DenseMasks, DensePlane, Entry, MAX_DENSE_CELL,
+};
+use super::dense_index::DenseBlockIndex;
+use super::{
+    block_corner, block_key, block_of_cell, cell_of, local_index, prefetch_lines, CellCoord,
+    GridFull, SpatialGrid, ABSENT, BLOCK_CELLS, DENSE_FLAG, NEAR_WORDS,
+};
+use crate::math::Point;
+
+impl SpatialGrid {
+    /// Stores a point and returns its index (insertion order).
+    ///
+    /// # Panics
+    /// If the grid is full (see [`SpatialGrid::try_insert`]); growth never fills it, since
+    /// non-overlapping unit spheres are far fewer than the limits.
+    pub fn insert(&mut self, p: Point) -> u32 {
+        self.try_insert(p).expect("SpatialGrid capacity exceeded")
+    }
+
+    /// Stores a point and returns its index, or fails if `2^32 - 1` points are stored or one
+    /// block (a cube of 17 r0) would hold more than 65535 points, which only heavily
+    /// overlapping input can do.
+    pub fn try_insert(&mut self, p: Point) -> Result<u32, GridFull> {
+        let index = u32::try_from(self.positions.len())
+            .ok()
+            .filter(|&i| i != u32::MAX)
+            .ok_or(GridFull)?;
+        let cell = cell_of(p);
+        let mut b = self.storage_of(cell);
+        let c = local_index(cell);
+        let offset = p - block_corner(block_of_cell(cell));
+        let entry = Entry {
+            offset: [offset.x as f32, offset.y as f32, offset.z as f32],
+            index,
+        };
+        if b & DENSE_FLAG != 0
+            && self.dense_planes[(b & !DENSE_FLAG) as usize][c / 64].count(c % 64) == MAX_DENSE_CELL
+        {
+            b = self.make_sparse(block_of_cell(cell), b);
+        }
+        if b & DENSE_FLAG != 0 {
+            let d = (b & !DENSE_FLAG) as usize;
+            let block = &mut self.dense[d];
+            if block.entries.len() >= u16::MAX as usize {
+                return Err(GridFull);
+            }
+            let (z, j) = (c / 64, c % 64);
+            let planes = &mut self.dense_planes[d];
+            let end = planes[z].run(j / 8, 0, j % 8 + 1).end;
+            insert_with_little_slack(&mut block.entries, end, entry);
+            planes[z].add(j);
+            planes[z].shift_rows_from(j / 8 + 1);
+            planes[z + 1..]
+                .iter_mut()
+                .for_each(DensePlane::shift_all_rows);
+        } else {
+            let block = &mut self.blocks[b as usize];
+            if block.entries.len() >= u16::MAX as usize {
+                return Err(GridFull);
+            }
+            block.insert(c, entry);
+            if block.entries.len() >= self.dense_from {
+                b = self.make_dense(block_of_cell(cell), b);
+            }
+        }
+        self.positions.push(p);
+        self.lower = self.lower.min(p);
+        self.upper = self.upper.max(p);
+        self.max_norm_squared = self.max_norm_squared.max(p.length_squared());
+        self.mark_near(cell, b);
+        Ok(index)
+    }
+
+    /// The storage of the block holding `p` and `p`'s local cell in it, if that block is
+    /// stored.
+    #[inline]
+    fn stored_cell_of(&self, p: Point) -> Option<(u32, usize)> {
+        let cell = cell_of(p);
+        let b = self.block_storage(block_of_cell(cell));
+        (b != ABSENT).then(|| (b, local_index(cell)))
+    }
+
+    /// The first of two steps of [`SpatialGrid::prefetch_insert`], made further ahead: asks
+    /// for the block's near mask, its cell table from `p`'s plane on and its entry vector's
+    /// header, so that the second step reads them without waiting. A hint only.
+    pub(crate) fn prefetch_insert_early(&self, p: Point) {
+        let Some((b, c)) = self.stored_cell_of(p) else {
+            return;
+        };
+        if b & DENSE_FLAG != 0 {
+            let d = (b & !DENSE_FLAG) as usize;
+            prefetch_lines(std::slice::from_ref(&self.dense_masks[d]));
+            prefetch_lines(&self.dense_planes[d][c / 64..]);
+            prefetch_lines(std::slice::from_ref(&self.dense[d]));
+        } else {
+            let block = &self.blocks[b as usize];
+            prefetch_lines(std::slice::from_ref(block));
+        }
+    }
+
+    /// Asks the memory system for what inserting `p` will touch: its block's cell table from
+    /// `p`'s cell on and the entries that the insertion shifts. The in-order commit of a batch
+    /// calls this a few arrivals ahead, so that its serial insertions do not each wait on
+    /// memory in turn. A hint only: it changes nothing.
+    pub(crate) fn prefetch_insert(&self, p: Point) {
+        let Some((b, c)) = self.stored_cell_of(p) else {
+            return;
+        };
+        if b & DENSE_FLAG != 0 {
+            let d = (b & !DENSE_FLAG) as usize;
+            let (plane, j) = (&self.dense_planes[d][c / 64], c % 64);
+            prefetch_lines(&self.dense[d].entries[plane.run(j / 8, 0, j % 8).end..]);
+        } else {
+            let block = &self.blocks[b as usize];
+            prefetch_lines(&block.entries[block.start(c)..]);
+        }
+    }
+
+    /// Sets the near bit of the 27 cells around `cell`, whose block has storage `own`: one
+    /// masked OR per z-plane of each block the neighbourhood reaches (one block unless the
+    /// cell lies on a block face).
+    fn mark_near(&mut self, cell: CellCoord, own: u32) {
+        // Per axis, the blocks the neighbourhood reaches: (block offset, first and last local
+        // coordinate inside that block).
+        let last = BLOCK_CELLS - 1;
+        let spans = |axis: usize| -> ([(i64, i64, i64); 2], usize) {
+            match cell[axis] & last {
+                0 => ([(-1, last, last), (0, 0, 1)], 2),
+                l if l == last => ([(0, last - 1, last), (1, 0, 0)], 2),
+                l => ([(0, l - 1, l + 1), (0, 0, 0)], 1),
+            }
+        };
+        let (xs, nx) = spans(0);
+        let (ys, ny) = spans(1);
+        let (zs, nz) = spans(2);
+        for &(bz, z0, z1) in &zs[..nz] {
+            for &(by, y0, y1) in &ys[..ny] {
+                for &(bx, x0, x1) in &xs[..nx] {
+                    let b = if (bx, by, bz) == (0, 0, 0) {
+                        own
+                    } else {
+                        self.storage_of([cell[0] + bx, cell[1] + by, cell[2] + bz])
+                    };
+                    let row = ((1u64 << (x1 - x0 + 1)) - 1) << x0;
+                    let plane = (y0..=y1).fold(0u64, |m, y| m | row << (BLOCK_CELLS * y));
+                    let near = self.near_mut(b);
+                    for z in z0..=z1 {
+                        near[z as usize] |= plane;
+                    }
+                }
+            }
+        }
+    }
+
+    /// Moves sparse block `b` (at block coordinates `block`) to dense storage and returns its
+    /// new storage index. A block with a cell of more than [`MAX_DENSE_CELL`] monomers (heavily overlapping
+    /// input) stays sparse, and `b` is returned.
+    fn make_dense(&mut self, block: CellCoord, b: u32) -> u32 {
+        let sparse = &mut self.blocks[b as usize];
+        let Some(planes) = sparse.dense_planes() else {
+            return b;
+        };
+        let masks = DenseMasks { near: sparse.near };
+        let dense = DenseBlock {
+            entries: std::mem::take(&mut sparse.entries),
+        };
+        *sparse = Block::default();
+        let index = u32::try_from(self.dense.len())
+            .ok()
+            .filter(|&i| i < DENSE_FLAG - 1)
+            .expect("SpatialGrid holds at most 2^31 dense blocks");
+        self.dense.push(dense);
+        self.dense_masks.push(masks);
+        self.dense_planes.push(planes);
+        self.index_of_block
+            .insert(block_key(block), index | DENSE_FLAG);
+        self.record_storage(block, index | DENSE_FLAG);
+        index | DENSE_FLAG
+    }
+
+    /// Moves dense block `b` (at block coordinates `block`), one of whose cells is full, to
+    /// sparse storage for good (it stays crowded), and returns its new storage index. Its
+    /// dense slot is left empty. Only heavily overlapping input comes here.
+    fn make_sparse(&mut self, block: CellCoord, b: u32) -> u32 {
+        let d = (b & !DENSE_FLAG) as usize;
+        let planes = std::mem::take(&mut self.dense_planes[d]);
+        let mut sparse = Block {
+            near: self.dense_masks[d].near,
+            entries: std::mem::take(&mut self.dense[d].entries),
+            ..Block::default()
+        };
+        let mut occupied_before = 0;
+        for (z, plane) in planes.iter().enumerate() {
+            sparse.occupied[z] = plane.occupied;
+            sparse.rank_base[z] = occupied_before;
+            occupied_before += plane.occupied.count_ones() as u16;
+            for j in (0..64).filter(|&j| plane.occupied & (1 << j) != 0) {
+                sparse.offsets.push(plane.run(j / 8, 0, j % 8).end as u16);
+            }
+        }
+        self.dense_masks[d].near = [0; NEAR_WORDS];
+        let index = u32::try_from(self.blocks.len())
+            .ok()
+            .filter(|&i| i < DENSE_FLAG)
+            .expect("SpatialGrid holds at most 2^31 sparse blocks");
+        self.blocks.push(sparse);
+        self.index_of_block.insert(block_key(block), index);
+        self.record_storage(block, index);
+        index
+    }
+
+    /// Keeps the dense index in step with the hash map: `block` has storage `storage`.
+    fn record_storage(&mut self, block: CellCoord, storage: u32) {
+        if self.index_densely && self.index_of_block.len() == 1 && self.dense_index.is_none() {
+            self.dense_index = Some(DenseBlockIndex::around(block));
+        }
+        if let Some(index) = self.dense_index.take() {
+            if index.get(block) == storage {
+                self.dense_index = Some(index);
+            } else {
+                self.dense_index = index.set(block, storage, self.index_of_block.len());
+            }
+        }
+    }
+
+    fn near_mut(&mut self, b: u32) -> &mut [u64; NEAR_WORDS] {
+        if b & DENSE_FLAG != 0 {
+            &mut self.dense_masks[(b & !DENSE_FLAG) as usize].near
+        } else {
+            &mut self.blocks[b as usize].near
+        }
+    }
+
+    /// The storage index of the block holding `cell`, allocating it on first use.
+    pub(super) fn storage_of(&mut self, cell: CellCoord) -> u32 {
+        // A compact grid's dense index answers for stored blocks without a hash probe.
+        if let Some(index) = &self.dense_index {
+            let b = index.get(block_of_cell(cell));
+            if b != ABSENT {
+                return b;
+            }
+        }
+        let next = self.blocks.len();
+        let index = *self
+            .index_of_block
+            .entry(block_key(block_of_cell(cell)))
+            .or_insert_with(|| {
+                u32::try_from(next)
+                    .ok()
+                    .filter(|&i| i < DENSE_FLAG)
+                    .expect("SpatialGrid holds at most 2^31 sparse blocks")
+            });
+        if index as usize == next {
+            self.blocks.push(Block::default());
+        }
+        self.record_storage(block_of_cell(cell), index);
+        index
+    }
+}
