@@ -118,10 +118,10 @@ pub(super) struct DenseBlock {
 
 /// The cell table of one z-plane (64 cells, `x + 8 y`) of a dense block, in one cache line:
 /// which cells hold a monomer, how many each holds (4 bits a cell), and where each of its
-/// rows of 8 cells begins in the block's entries. A query of a row or a cell reads this line
-/// and the entries, and nothing else of the block; a table of cell starts (1 KB a block, the
-/// layout before) put another line between them, one that a grid too large for the caches
-/// mostly had to fetch from memory.
+/// rows of 8 cells begins in the block's entries. A query of a row or a cell reads this line,
+/// the entries' header and the entries; the table of cell starts that it replaces (1 KB a
+/// block, beside the header) cost a line of its own, and a fifth more cache misses in a BPCA
+/// grid larger than the last-level cache (modelled with cachegrind).
 #[derive(Clone, Copy, Debug, Default)]
 #[repr(C, align(64))]
 pub(super) struct DensePlane {
