@@ -14,7 +14,8 @@
 //! found from that line alone. Each block also keeps one *near* bit
 //! per cell, set when a monomer lies in the cell's 3x3x3 neighbourhood: ray casts skip absent
 //! blocks and cells whose bit is clear, which makes empty space cheap to cross. An occupied bit
-//! per cell settles an empty row of a query without reading the cell table.
+//! per cell settles an empty row of a query before its run is looked up. (A block with a cell
+//! of more than 15 monomers, which only heavily overlapping input makes, stays sparse.)
 //!
 //! Compact grids look blocks up in a dense array over the blocks' box (module `dense_index`) as
 //! well as the hash map, one load instead of a probe of a table that outgrows the caches.
@@ -80,7 +81,8 @@ fn prefetch_lines<T>(items: &[T]) {
     let _ = items;
 }
 
-/// Monomers from which a sparse block becomes a [`DenseBlock`], by default.
+/// Monomers from which a sparse block becomes a [`DenseBlock`], by default (unless a cell of
+/// it is crowded, see `MAX_DENSE_CELL`).
 const DENSE_FROM: usize = 64;
 /// Flag of a map value that indexes `dense` rather than `blocks`.
 const DENSE_FLAG: u32 = 1 << 31;
@@ -205,7 +207,8 @@ impl SpatialGrid {
     }
 
     /// An empty grid for a compact aggregate (BPCA-like filling factors): every block that
-    /// holds a monomer uses the dense layout at once, the fastest to query; fluffy aggregates
+    /// holds a monomer uses the dense layout at once (but for crowded cells of heavily
+    /// overlapping input), the fastest to query; fluffy aggregates
     /// are better served by [`SpatialGrid::new`], whose sparse blocks cost less memory.
     pub fn new_compact() -> Self {
         Self {

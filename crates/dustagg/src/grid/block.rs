@@ -20,7 +20,8 @@ pub(super) struct Entry {
 ///
 /// A sparse block begins with its near and occupied masks, side by side: a ray that crosses
 /// a block reads them first, and most of the cells and rows it tests are settled by them
-/// alone. (A dense block keeps its masks apart, [`DenseMasks`].)
+/// alone. (A dense block keeps its near mask apart, in [`DenseMasks`], and its occupied bits
+/// in its [`DensePlane`]s.)
 #[derive(Clone, Debug, Default)]
 #[repr(C)]
 pub(super) struct Block {

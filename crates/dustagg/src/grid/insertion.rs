@@ -8,7 +8,7 @@ use super::block::{
 use super::dense_index::DenseBlockIndex;
 use super::{
     block_corner, block_key, block_of_cell, cell_of, local_index, prefetch_lines, CellCoord,
-    GridFull, SpatialGrid, ABSENT, BLOCK_CELLS, DENSE_FLAG, NEAR_WORDS,
+    GridFull, SpatialGrid, ABSENT, BLOCK_CELLS, CELLS_PER_BLOCK, DENSE_FLAG, NEAR_WORDS,
 };
 use crate::math::Point;
 
@@ -44,11 +44,11 @@ impl SpatialGrid {
             b = self.make_sparse(block_of_cell(cell), b);
         }
         if b & DENSE_FLAG != 0 {
+            // A dense block holds at most 512 x 15 entries, so its `u16` row starts never
+            // overflow.
+            const _: () = assert!(CELLS_PER_BLOCK * MAX_DENSE_CELL < u16::MAX as usize);
             let d = (b & !DENSE_FLAG) as usize;
             let block = &mut self.dense[d];
-            if block.entries.len() >= u16::MAX as usize {
-                return Err(GridFull);
-            }
             let (z, j) = (c / 64, c % 64);
             let planes = &mut self.dense_planes[d];
             let end = planes[z].run(j / 8, 0, j % 8 + 1).end;
@@ -103,8 +103,9 @@ impl SpatialGrid {
         }
     }
 
-    /// Asks the memory system for what inserting `p` will touch: its block's cell table from
-    /// `p`'s cell on and the entries that the insertion shifts. The in-order commit of a batch
+    /// Asks the memory system for what inserting `p` will touch: the entries that the
+    /// insertion shifts, found from the cell table that [`SpatialGrid::prefetch_insert_early`]
+    /// asked for. The in-order commit of a batch
     /// calls this a few arrivals ahead, so that its serial insertions do not each wait on
     /// memory in turn. A hint only: it changes nothing.
     pub(crate) fn prefetch_insert(&self, p: Point) {
@@ -158,8 +159,9 @@ impl SpatialGrid {
     }
 
     /// Moves sparse block `b` (at block coordinates `block`) to dense storage and returns its
-    /// new storage index. A block with a cell of more than [`MAX_DENSE_CELL`] monomers (heavily overlapping
-    /// input) stays sparse, and `b` is returned.
+    /// new storage index. A block with a cell of more than [`MAX_DENSE_CELL`] monomers
+    /// (heavily overlapping input) stays sparse, and `b` is returned; it is asked again at
+    /// each insertion, a scan of its occupied cells that only such input pays for.
     fn make_dense(&mut self, block: CellCoord, b: u32) -> u32 {
         let sparse = &mut self.blocks[b as usize];
         let Some(planes) = sparse.dense_planes() else {

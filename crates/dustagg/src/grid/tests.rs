@@ -102,49 +102,77 @@ fn a_full_block_is_an_error_not_an_overflow() {
     assert_eq!(grid.nearest_within(q, 0.1), Some((u16::MAX as u32, 0.0)));
 }
 
-/// A cell of a compact grid that receives more monomers than a dense block counts per cell
-/// (heavily overlapping input) moves its block to the sparse layout; queries and casts still
-/// see every point, before and after, and the block does not become dense again.
+/// A cell of a dense block that receives more monomers than the dense layout counts per
+/// cell (heavily overlapping input) moves its block to the sparse layout for good, and a sparse
+/// block with such a cell stays sparse. Queries and casts see every point before and after:
+/// in a compact grid (dense from the first monomer) and in a default one (dense from 64, so
+/// the conversion carries cells of several monomers).
 #[test]
 fn a_crowded_cell_moves_its_block_to_the_sparse_layout() {
     use crate::math::random_unit_vector;
     use crate::query::{sphere_cast, sphere_cast_brute_force};
     use crate::rng::{event_stream, StreamKind};
     use rand::RngExt;
-    let mut rng = event_stream(3, StreamKind::Analysis, 11);
-    let mut grid = SpatialGrid::new_compact();
-    let mut points = Vec::new();
     let crowd = Point::new(5.3, 6.1, 7.2);
-    for k in 0..60 {
-        // Points spread over the block around a cell that gets ever more of them.
-        let p = if k % 2 == 0 {
-            crowd + random_unit_vector(&mut rng) * 0.05
-        } else {
-            Point::new(
-                rng.random_range(0.0..BLOCK_SIZE),
-                rng.random_range(0.0..BLOCK_SIZE),
-                rng.random_range(0.0..BLOCK_SIZE),
-            )
-        };
-        assert_eq!(grid.try_insert(p), Ok(k));
-        points.push(p);
-        let dense = grid.storage_of(cell_of(crowd)) & DENSE_FLAG != 0;
-        assert_eq!(dense, k < 2 * MAX_DENSE_CELL as u32, "after point {k}");
-        for _ in 0..20 {
-            let center = crowd + random_unit_vector(&mut rng) * rng.random_range(0.0..10.0);
-            let radius = rng.random_range(0.0..6.0);
-            let mut found = Vec::new();
-            grid.for_each_within(center, radius, |i, _| found.push(i));
-            found.sort_unstable();
-            let expected: Vec<u32> = (0..points.len() as u32)
-                .filter(|&i| (points[i as usize] - center).length_squared() <= radius * radius)
-                .collect();
-            assert_eq!(found, expected);
-            let direction = random_unit_vector(&mut rng);
-            let origin = center - direction * 30.0;
-            let cast = sphere_cast(&grid, origin, direction, 100.0);
-            let brute = sphere_cast_brute_force(&points, origin, direction, 100.0);
-            assert_eq!(cast.map(|h| h.target), brute.map(|h| h.target));
+    let crowd_block = block_of_cell(cell_of(crowd));
+    // (grid, one point in `every` goes to the crowded cell, points, when the block is dense)
+    let cases = [
+        (
+            SpatialGrid::new_compact(),
+            2,
+            60,
+            0..2 * MAX_DENSE_CELL as u32,
+        ),
+        (
+            SpatialGrid::new(),
+            8,
+            200,
+            DENSE_FROM as u32 - 1..8 * MAX_DENSE_CELL as u32,
+        ),
+    ];
+    for (case, (mut grid, every, n, dense_while)) in cases.into_iter().enumerate() {
+        let mut rng = event_stream(3 + case as u64, StreamKind::Analysis, 11);
+        let mut points = Vec::new();
+        for k in 0..n {
+            let p = if k % every == 0 {
+                crowd + random_unit_vector(&mut rng) * 0.05
+            } else {
+                // Anywhere in the block but the crowded cell.
+                loop {
+                    let p = Point::new(
+                        rng.random_range(0.0..BLOCK_SIZE),
+                        rng.random_range(0.0..BLOCK_SIZE),
+                        rng.random_range(0.0..BLOCK_SIZE),
+                    );
+                    if cell_of(p) != cell_of(crowd) {
+                        break p;
+                    }
+                }
+            };
+            assert_eq!(grid.try_insert(p), Ok(k));
+            points.push(p);
+            let dense = grid.block_storage(crowd_block) & DENSE_FLAG != 0;
+            assert_eq!(
+                dense,
+                dense_while.contains(&k),
+                "case {case}, after point {k}"
+            );
+            for _ in 0..20 {
+                let center = crowd + random_unit_vector(&mut rng) * rng.random_range(0.0..10.0);
+                let radius = rng.random_range(0.0..6.0);
+                let mut found = Vec::new();
+                grid.for_each_within(center, radius, |i, _| found.push(i));
+                found.sort_unstable();
+                let expected: Vec<u32> = (0..points.len() as u32)
+                    .filter(|&i| (points[i as usize] - center).length_squared() <= radius * radius)
+                    .collect();
+                assert_eq!(found, expected);
+                let direction = random_unit_vector(&mut rng);
+                let origin = center - direction * 30.0;
+                let cast = sphere_cast(&grid, origin, direction, 100.0);
+                let brute = sphere_cast_brute_force(&points, origin, direction, 100.0);
+                assert_eq!(cast.map(|h| h.target), brute.map(|h| h.target));
+            }
         }
     }
 }
