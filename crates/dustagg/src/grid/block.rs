@@ -52,8 +52,15 @@ impl Block {
         if c >= CELLS_PER_BLOCK {
             return self.entries.len();
         }
+        self.start_of_rank(self.rank(c))
+    }
+
+    /// Index in `entries` of the first monomer of the occupied cell of rank `rank` (the
+    /// `rank`-th occupied cell in cell order), or their end when fewer cells are occupied.
+    #[inline]
+    fn start_of_rank(&self, rank: usize) -> usize {
         self.offsets
-            .get(self.rank(c))
+            .get(rank)
             .map_or(self.entries.len(), |&o| o as usize)
     }
 
@@ -68,11 +75,7 @@ impl Block {
             while cells != 0 {
                 let j = cells.trailing_zeros() as usize;
                 cells &= cells - 1;
-                let end = self
-                    .offsets
-                    .get(rank + 1)
-                    .map_or(self.entries.len(), |&o| o as usize);
-                let count = end - self.offsets[rank] as usize;
+                let count = self.start_of_rank(rank + 1) - self.start_of_rank(rank);
                 if count > MAX_DENSE_CELL {
                     return None;
                 }
@@ -100,10 +103,7 @@ impl Block {
             self.occupied[word] |= 1 << bit;
             self.rank_base[word + 1..].iter_mut().for_each(|r| *r += 1);
         }
-        let end = self
-            .offsets
-            .get(rank + 1)
-            .map_or(self.entries.len(), |&o| o as usize);
+        let end = self.start_of_rank(rank + 1);
         insert_with_little_slack(&mut self.entries, end, entry);
         self.offsets[rank + 1..].iter_mut().for_each(|o| *o += 1);
     }
@@ -186,7 +186,9 @@ impl DensePlane {
         }
     }
 
-    /// Shifts the starts of every row of the plane by one entry.
+    /// Shifts the starts of every row of the plane by one entry: what `shift_rows_from(0)`
+    /// does, without its comparisons (0.5% of a BPCA run's instructions when it was used for
+    /// the planes after the insertion's).
     #[inline]
     pub(super) fn shift_all_rows(&mut self) {
         self.row_starts.iter_mut().for_each(|s| *s += 1);

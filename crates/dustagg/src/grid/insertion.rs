@@ -38,8 +38,10 @@ impl SpatialGrid {
             offset: [offset.x as f32, offset.y as f32, offset.z as f32],
             index,
         };
+        // The cell's z-plane and its index in the plane.
+        let (z, j) = (c / 64, c % 64);
         if b & DENSE_FLAG != 0
-            && self.dense_planes[(b & !DENSE_FLAG) as usize][c / 64].count(c % 64) == MAX_DENSE_CELL
+            && self.dense_planes[(b & !DENSE_FLAG) as usize][z].count(j) == MAX_DENSE_CELL
         {
             b = self.make_sparse(block_of_cell(cell), b);
         }
@@ -49,7 +51,6 @@ impl SpatialGrid {
             const _: () = assert!(CELLS_PER_BLOCK * MAX_DENSE_CELL < u16::MAX as usize);
             let d = (b & !DENSE_FLAG) as usize;
             let block = &mut self.dense[d];
-            let (z, j) = (c / 64, c % 64);
             let planes = &mut self.dense_planes[d];
             let end = planes[z].run(j / 8, 0, j % 8 + 1).end;
             insert_with_little_slack(&mut block.entries, end, entry);
@@ -105,9 +106,8 @@ impl SpatialGrid {
 
     /// Asks the memory system for what inserting `p` will touch: the entries that the
     /// insertion shifts, found from the cell table that [`SpatialGrid::prefetch_insert_early`]
-    /// asked for. The in-order commit of a batch
-    /// calls this a few arrivals ahead, so that its serial insertions do not each wait on
-    /// memory in turn. A hint only: it changes nothing.
+    /// asked for. The in-order commit of a batch calls this a few arrivals ahead, so that its
+    /// serial insertions do not each wait on memory in turn. A hint only: it changes nothing.
     pub(crate) fn prefetch_insert(&self, p: Point) {
         let Some((b, c)) = self.stored_cell_of(p) else {
             return;
