@@ -38,6 +38,7 @@ mod error;
 mod footprint;
 mod hierarchical;
 mod jumps;
+mod launches_ahead;
 mod migration;
 mod params;
 mod progress;
