@@ -66,67 +66,9 @@ pub fn random_rotation<R: Rng + ?Sized>(rng: &mut R) -> Rotation {
 
 /// A point drawn uniformly on a disk of the given radius, as plane coordinates `(x, y)`.
 pub fn random_point_in_disk<R: Rng + ?Sized>(rng: &mut R, radius: Real) -> (Real, Real) {
-    DiskDraw::draw(rng).scaled(radius)
-}
-
-/// The random part of a point uniform on a disk: its distance from the centre on the unit disk
-/// (`sqrt(u)`) and the cosine and sine of its angle. Scaling it to a radius later gives the
-/// same bits as [`random_point_in_disk`], so draws can be made before the radius is known.
-#[derive(Clone, Copy, Debug)]
-pub struct DiskDraw {
-    radial: Real,
-    cos: Real,
-    sin: Real,
-}
-
-impl DiskDraw {
-    /// Draws a point of the unit disk (two uniforms).
-    #[inline]
-    pub fn draw<R: Rng + ?Sized>(rng: &mut R) -> Self {
-        let radial = rng.random::<Real>().sqrt();
-        let angle = TAU * rng.random::<Real>();
-        Self {
-            radial,
-            cos: angle.cos(),
-            sin: angle.sin(),
-        }
-    }
-
-    /// The point `(x, y)` on the disk of `radius`.
-    #[inline]
-    pub fn scaled(&self, radius: Real) -> (Real, Real) {
-        let r = radius * self.radial;
-        (r * self.cos, r * self.sin)
-    }
-}
-
-/// The random part of one straight launch ([`launch_offset`]): a direction and a point of the
-/// unit disk normal to it, drawn in that order. A ballistic monomer's first launch is drawn
-/// ahead of its batch, on a thread that would otherwise wait (`growth::launches_ahead`); the
-/// launch sphere's radius is applied when it is cast.
-#[derive(Clone, Copy, Debug)]
-pub struct LaunchDraw {
-    /// The unit vector of the motion.
-    pub direction: Vector,
-    disk: DiskDraw,
-}
-
-impl LaunchDraw {
-    /// Draws a direction, then a point of the unit disk (four uniforms).
-    #[inline]
-    pub fn draw<R: Rng + ?Sized>(rng: &mut R) -> Self {
-        let direction = random_unit_vector(rng);
-        Self {
-            direction,
-            disk: DiskDraw::draw(rng),
-        }
-    }
-
-    /// [`launch_offset`] of this draw: the same bits as drawing it there.
-    #[inline]
-    pub fn offset(&self, disk_radius: Real, distance: Real) -> Vector {
-        offset_from(self.direction, self.disk, disk_radius, distance)
-    }
+    let r = radius * rng.random::<Real>().sqrt();
+    let angle = TAU * rng.random::<Real>();
+    (r * angle.cos(), r * angle.sin())
 }
 
 /// Where a trajectory along the unit vector `direction` starts, relative to the centre it is
@@ -138,13 +80,8 @@ pub fn launch_offset<R: Rng + ?Sized>(
     disk_radius: Real,
     distance: Real,
 ) -> Vector {
-    offset_from(direction, DiskDraw::draw(rng), disk_radius, distance)
-}
-
-#[inline]
-fn offset_from(direction: Vector, disk: DiskDraw, disk_radius: Real, distance: Real) -> Vector {
     let (e1, e2) = orthonormal_basis(direction);
-    let (x, y) = disk.scaled(disk_radius);
+    let (x, y) = random_point_in_disk(rng, disk_radius);
     e1 * x + e2 * y - direction * distance
 }
 

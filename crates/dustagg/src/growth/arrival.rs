@@ -5,7 +5,6 @@
 //! and commits them in order.
 
 use super::body::{Projectile, ProjectileSource};
-use super::launches_ahead::FirstLaunch;
 use super::migration::{migrate, touched_centre, Migration};
 use super::steps::BrownianSteps;
 use super::target::GrowingTarget;
@@ -13,7 +12,7 @@ use super::trials::first_success;
 use super::Stop;
 use crate::grid::SpatialGrid;
 use crate::math::{
-    launch_offset, random_rotation, LaunchDraw, Point, Real, Vector, CONTACT_DISTANCE,
+    launch_offset, random_rotation, random_unit_vector, Point, Real, Vector, CONTACT_DISTANCE,
 };
 use crate::motion::{RigidMotion, ThermalBody, ThermalEncounter};
 use crate::query::{
@@ -184,20 +183,15 @@ pub(crate) fn arrive_spinning(
 }
 
 /// Event `j`: draws trajectories aimed at the launch sphere `(center, radius)` until the
-/// projectile touches the target. A single monomer's first launch may have been drawn ahead
-/// (`first`, from event `j`'s stream; [`super::launches_ahead`]).
+/// projectile touches the target.
 pub(crate) fn arrive(
     grid: &SpatialGrid,
     center: Point,
     radius: Real,
     run: &SequentialRun,
     j: u64,
-    first: Option<FirstLaunch>,
 ) -> Arrival {
-    let (mut rng, mut first) = match first {
-        Some((rng, launch)) => (rng, Some(launch)),
-        None => (event_stream(run.seed, run.kind, j), None),
-    };
+    let mut rng = event_stream(run.seed, run.kind, j);
     // Single monomers (PCA) are not asked of the source: they need no allocation.
     let projectile = if run.source.size() == 1 {
         Projectile {
@@ -214,16 +208,11 @@ pub(crate) fn arrive(
     let single = projectile.members.len() <= 1;
     let mut members = projectile.members;
     let body = if single { Vec::new() } else { members.clone() };
-    debug_assert!(
-        single || first.is_none(),
-        "only a monomer's launch is drawn ahead"
-    );
     let mut misses = Vec::new();
     loop {
         let rotation = (!single).then(|| random_rotation(&mut rng));
-        let launch = first.take().unwrap_or_else(|| LaunchDraw::draw(&mut rng));
-        let direction = launch.direction;
-        let origin = center + launch.offset(disk_radius, start_distance);
+        let direction = random_unit_vector(&mut rng);
+        let origin = center + launch_offset(&mut rng, direction, disk_radius, start_distance);
         let hit = match rotation {
             None => sphere_cast(grid, origin, direction, reach),
             Some(rotation) => {

@@ -38,7 +38,6 @@ mod error;
 mod footprint;
 mod hierarchical;
 mod jumps;
-mod launches_ahead;
 mod migration;
 mod params;
 mod progress;

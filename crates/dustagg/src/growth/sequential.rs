@@ -23,7 +23,6 @@ use super::batch_check::{BatchIndex, VerdictCursor, Verdicts};
 use super::body::Projectile;
 use super::brownian::TargetBound;
 use super::jumps::FreeSpace;
-use super::launches_ahead::LaunchesAhead;
 use super::migration::{migrate, Migration, MIGRATION_REACH};
 use super::progress::{Advanced, GrowthStats, Progress};
 use super::speculation::Trace;
@@ -111,8 +110,6 @@ struct Growing {
     scratch: Vec<(u32, Point)>,
     /// Traces of speculative Brownian walks, kept for their buffers.
     traces: Mutex<Vec<Trace>>,
-    /// First launches of the next ballistic batch, drawn during the last commit.
-    launches_ahead: Option<LaunchesAhead>,
 }
 
 impl Growing {
@@ -359,11 +356,9 @@ impl Growing {
         let j = self.next_event;
         let (center, radius) = self.target.bounding_sphere();
         let grid = self.target.grid();
-        let ahead = self.launches_ahead.take();
-        let first_launch = |i| ahead.as_ref().and_then(|a| a.get(i));
         let arrivals: Vec<Arrival> = (j..j + batch)
             .into_par_iter()
-            .map(|i| arrive(grid, center, radius, run, i, first_launch(i)))
+            .map(|i| arrive(grid, center, radius, run, i))
             .collect();
         // Each arrival is checked against the speculative arrivals before it (`Verdicts`).
         // A migrating monomer ends within `MIGRATION_REACH` of its ballistic contact (both lie
@@ -388,24 +383,14 @@ impl Growing {
         for &(ahead, _) in speculative.iter().take(PREFETCH_EARLY) {
             self.target.grid().prefetch_insert_early(ahead);
         }
-        // The other workers make the verdicts ahead of the commit, then draw the next batch's
-        // first launches (monomers only: a projectile's rotation comes first), then spin until
-        // it ends instead of going to sleep, so the next batch does not wait for them to wake
-        // (a futex round trip per worker and batch). The next batch is expected to start
-        // where this one ends, with the size `advance_on_worker` gives it.
-        let next = j + batch;
-        let next_ahead = (rayon::current_num_threads() > 1 && run.source.size() == 1).then(|| {
-            let len = ((next / 64) as usize).clamp(1, MAX_BATCH);
-            LaunchesAhead::new(run.seed, run.kind, next, len)
-        });
+        // The other workers make the verdicts ahead of the commit, then spin until it ends
+        // instead of going to sleep, so the next batch does not wait for them to wake (a futex
+        // round trip per worker and batch).
         let keep_awake = AtomicBool::new(true);
         rayon::scope(|s| {
             for _ in 1..rayon::current_num_threads() {
                 s.spawn(|_| {
                     verdicts.fill(&keep_awake);
-                    if let Some(ahead) = &next_ahead {
-                        ahead.fill(&keep_awake);
-                    }
                     while keep_awake.load(Ordering::Acquire) {
                         std::hint::spin_loop();
                     }
@@ -427,7 +412,7 @@ impl Growing {
                 let (arrival, rest) = if keep {
                     (guess, self.migrated(run, guess, added))
                 } else {
-                    recast = arrive(self.target.grid(), center, radius, run, i, None);
+                    recast = arrive(self.target.grid(), center, radius, run, i);
                     cast_again.push((recast.center, recast.radius));
                     (&recast, None)
                 };
@@ -441,7 +426,6 @@ impl Growing {
             }
             keep_awake.store(false, Ordering::Release);
         });
-        self.launches_ahead = next_ahead;
     }
 }
 
@@ -471,7 +455,6 @@ impl SequentialGrowth {
             next_event: 1,
             scratch: Vec::new(),
             traces: Mutex::new(Vec::new()),
-            launches_ahead: None,
         };
         Self {
             run,
@@ -519,7 +502,6 @@ impl SequentialGrowth {
             next_event: state.next_event,
             scratch: Vec::new(),
             traces: Mutex::new(Vec::new()),
-            launches_ahead: None,
         };
         Ok(Self {
             run,
