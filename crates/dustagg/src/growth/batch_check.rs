@@ -18,6 +18,7 @@
 use super::arrival::{Arrival, Trajectory};
 use crate::math::{Point, Real, Vector, CONTACT_DISTANCE};
 use std::sync::atomic::{AtomicBool, AtomicU32, AtomicUsize, Ordering};
+use std::sync::OnceLock;
 
 /// Margin (r0) of the box test over the rounding of the clipped segment and of the exact test.
 const MARGIN: Real = 1e-6;
@@ -126,8 +127,14 @@ struct Slot(AtomicU32);
 /// ones before it), made chunk by chunk by whichever thread claims a chunk first: the idle
 /// workers through [`Verdicts::fill`], the commit through [`Verdicts::get`]. A verdict
 /// depends on the arrivals alone, so who makes it changes nothing.
+///
+/// The index is built by the first worker to need it, not before the commit starts: the
+/// commit, which is serial, would otherwise wait for the sort. The first chunk, if claimed
+/// before the index is built (by the commit, while a worker builds it), is checked pair by
+/// pair ([`Arrival::is_undisturbed_by`], at most 120 pairs), which gives the same verdicts.
 pub(crate) struct Verdicts<'a> {
-    index: &'a BatchIndex<'a>,
+    projectiles: &'a [(Point, Real)],
+    index: OnceLock<BatchIndex<'a>>,
     arrivals: &'a [Arrival],
     slots: Vec<Slot>,
     /// The first chunk nobody has claimed.
@@ -144,9 +151,12 @@ impl VerdictCursor {
 }
 
 impl<'a> Verdicts<'a> {
-    pub(crate) fn new(index: &'a BatchIndex<'a>, arrivals: &'a [Arrival]) -> Self {
+    /// The verdicts of `arrivals` against the `projectiles` (centre, radius) before them, in
+    /// event order.
+    pub(crate) fn new(projectiles: &'a [(Point, Real)], arrivals: &'a [Arrival]) -> Self {
         Self {
-            index,
+            projectiles,
+            index: OnceLock::new(),
             arrivals,
             slots: (0..arrivals.len().div_ceil(CHUNK))
                 .map(|_| Slot(AtomicU32::new(0)))
@@ -155,9 +165,17 @@ impl<'a> Verdicts<'a> {
         }
     }
 
-    /// Claims and checks chunks in order until none is left or `go_on` is cleared.
+    /// Builds the index, then claims and checks chunks in order until none is left or `go_on`
+    /// is cleared.
     pub(crate) fn fill(&self, go_on: &AtomicBool) {
+        if self.arrivals.len() > CHUNK {
+            self.index();
+        }
         while go_on.load(Ordering::Relaxed) && self.claim_and_check() {}
+    }
+
+    fn index(&self) -> &BatchIndex<'a> {
+        self.index.get_or_init(|| BatchIndex::new(self.projectiles))
     }
 
     /// Checks the first unclaimed chunk, if any is left.
@@ -168,8 +186,14 @@ impl<'a> Verdicts<'a> {
         };
         let first = chunk * CHUNK;
         let end = (first + CHUNK).min(self.arrivals.len());
+        let pairwise = chunk == 0 && self.index.get().is_none();
         let verdicts = (first..end).fold(DONE, |bits, i| {
-            let clear = self.index.undisturbed_before(&self.arrivals[i], i);
+            let arrival = &self.arrivals[i];
+            let clear = if pairwise {
+                arrival.is_undisturbed_by(&self.projectiles[..i])
+            } else {
+                self.index().undisturbed_before(arrival, i)
+            };
             bits | u32::from(clear) << (i - first)
         });
         slot.0.store(verdicts, Ordering::Release);
@@ -290,7 +314,7 @@ mod tests {
                 .map(|(i, a)| a.is_undisturbed_by(&projectiles[..i]))
                 .collect();
             for workers in 0..=1 {
-                let verdicts = Verdicts::new(&index, &arrivals);
+                let verdicts = Verdicts::new(&projectiles, &arrivals);
                 let go_on = AtomicBool::new(true);
                 std::thread::scope(|s| {
                     if workers == 1 {

@@ -19,7 +19,7 @@
 
 pub(crate) use super::arrival::SequentialRun;
 use super::arrival::{arrive, arrive_spinning, Arrival};
-use super::batch_check::{BatchIndex, VerdictCursor, Verdicts};
+use super::batch_check::{VerdictCursor, Verdicts};
 use super::body::Projectile;
 use super::brownian::TargetBound;
 use super::jumps::FreeSpace;
@@ -372,8 +372,7 @@ impl Growing {
             .iter()
             .map(|a| (a.center, a.radius + slack))
             .collect();
-        let index = BatchIndex::new(&speculative);
-        let verdicts = Verdicts::new(&index, &arrivals);
+        let verdicts = Verdicts::new(&speculative, &arrivals);
         added.clear();
         // Arrivals cast again in this batch (centre, radius): an arrival whose verdict is clear
         // of every speculative arrival before it can still be disturbed by these, which landed
