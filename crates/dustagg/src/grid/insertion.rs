@@ -239,7 +239,7 @@ impl SpatialGrid {
     }
 
     /// The storage index of the block holding `cell`, allocating it on first use.
-    pub(super) fn storage_of(&mut self, cell: CellCoord) -> u32 {
+    fn storage_of(&mut self, cell: CellCoord) -> u32 {
         // A compact grid's dense index answers for stored blocks without a hash probe.
         if let Some(index) = &self.dense_index {
             let b = index.get(block_of_cell(cell));
