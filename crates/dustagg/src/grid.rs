@@ -50,11 +50,11 @@ pub(crate) const ABSENT: u32 = u32::MAX;
 pub(crate) type CellCoord = [i64; 3];
 
 /// Bound on the distance between a monomer's exact centre and its coarse one (block corner plus
-/// single-precision offset) near the origin. An offset is below one block edge (17 r0), where
-/// single precision resolves 2^-24 x 17 = 1e-6 r0 per axis; the bound is 100 times that. Far
-/// from the origin the double-precision rounding of the corner adds to it; see
-/// [`SpatialGrid::coarse_error`].
-const COARSE_ERROR: Real = 1e-4;
+/// quantized offset) near the origin: the quantization's error (2.25e-4 r0) with room for
+/// the rounding of the corner and the offset's decoding. Far from the origin the
+/// double-precision rounding of the corner adds to it; see [`SpatialGrid::coarse_error`].
+const COARSE_ERROR: Real = 2.5e-4;
+const _: () = assert!(block::QUANTIZATION_ERROR < COARSE_ERROR);
 
 /// The grid cannot take another point.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
@@ -265,8 +265,8 @@ impl SpatialGrid {
         self.positions.iter().copied().for_each(visit);
     }
 
-    /// Bound on the distance between any stored point's coarse and exact centres: single
-    /// precision on the offset, and the double-precision rounding of subtracting and adding
+    /// Bound on the distance between any stored point's coarse and exact centres: the
+    /// quantization of the offset, and the double-precision rounding of subtracting and adding
     /// back the block corner (half an ulp of the coordinate each, bounded with room by
     /// `2^-48 |p|`).
     #[inline]
@@ -285,7 +285,7 @@ impl SpatialGrid {
             .map(|b| &b.entries)
             .chain(self.blocks.iter().map(|b| &b.entries))
         {
-            order.extend(entries.iter().map(|e| e.index));
+            order.extend(entries.iter().map(Entry::index));
         }
         order
     }
@@ -505,9 +505,7 @@ impl SpatialGrid {
         };
         let corner = block_corner(block);
         for entry in run {
-            let [x, y, z] = entry.offset;
-            let coarse = corner + Point::new(Real::from(x), Real::from(y), Real::from(z));
-            visit(entry.index, coarse);
+            visit(entry.index(), corner + entry.offset());
         }
     }
 

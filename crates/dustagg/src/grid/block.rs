@@ -1,17 +1,55 @@
 //! The storage of one block of a [`SpatialGrid`](super::SpatialGrid): its monomers as coarse
 //! entries sorted by cell, with the masks and cell tables that find a cell's run.
 
-use super::{CELLS_PER_BLOCK, NEAR_WORDS};
+use super::{BLOCK_SIZE, CELLS_PER_BLOCK, NEAR_WORDS};
+use crate::math::{Real, Vector};
 
 /// A monomer as a block stores it: its index, and its centre relative to the block's lower
-/// corner in single precision. The offset locates the monomer within [`super::COARSE_ERROR`], enough
-/// to reject almost every candidate of a query without reading its exact centre, which lives
-/// in the grid's insertion-ordered array; 16 bytes instead of 32, so a query reads half the
-/// memory and the finished run hands its positions over without a copy.
+/// corner quantized to 16 bits an axis (steps of `17 / 65535 = 2.6e-4 r0`). The offset locates
+/// the monomer within [`super::COARSE_ERROR`], enough to reject almost every candidate of a
+/// query without reading its exact centre, which lives in the grid's insertion-ordered array.
+/// Ten bytes where the exact centre and index take 32: a BPCA cast at 10^8 monomers reads its
+/// entries from memory, not from the caches, so their size is what it waits on.
 #[derive(Clone, Copy, Debug)]
+#[repr(C, packed(2))]
 pub(super) struct Entry {
-    pub(super) offset: [f32; 3],
-    pub(super) index: u32,
+    offset: [u16; 3],
+    index: u32,
+}
+
+/// Length of one quantization step of an [`Entry`]'s offset, in r0: the block edge over the
+/// largest `u16`.
+const OFFSET_STEP: Real = BLOCK_SIZE / u16::MAX as Real;
+
+/// Largest distance (r0) between an offset and its quantized value: half a step on each axis,
+/// with room for the rounding of the division and the clamp at the block's faces.
+pub(super) const QUANTIZATION_ERROR: Real = 0.5 * OFFSET_STEP * 1.7321 * 1.001;
+
+impl Entry {
+    /// The entry of monomer `index` at `offset` from its block's lower corner (each
+    /// coordinate in `[0, 17]` up to rounding; what lies outside is clamped to the block).
+    #[inline]
+    pub(super) fn new(offset: Vector, index: u32) -> Self {
+        let quantize = |v: Real| (v / OFFSET_STEP).round().clamp(0.0, u16::MAX as Real) as u16;
+        Self {
+            offset: [quantize(offset.x), quantize(offset.y), quantize(offset.z)],
+            index,
+        }
+    }
+
+    /// The offset from the block's lower corner, within [`QUANTIZATION_ERROR`] of the one
+    /// stored.
+    #[inline(always)]
+    pub(super) fn offset(&self) -> Vector {
+        let [x, y, z] = self.offset;
+        Vector::new(Real::from(x), Real::from(y), Real::from(z)) * OFFSET_STEP
+    }
+
+    /// The index of the monomer (its insertion order in the grid).
+    #[inline(always)]
+    pub(super) fn index(&self) -> u32 {
+        self.index
+    }
 }
 
 /// The monomers of one block, sorted by cell. Cell runs are found from a bitmask of occupied
@@ -215,4 +253,51 @@ pub(super) fn insert_with_little_slack(entries: &mut Vec<Entry>, at: usize, entr
         entries.reserve_exact((entries.len() / 8).max(8));
     }
     entries.insert(at, entry);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::RngExt;
+
+    /// The decoded offset lies within `QUANTIZATION_ERROR` of the stored one everywhere in
+    /// the block, at its faces and corners too, and at most a little beyond them (rounding).
+    #[test]
+    fn a_quantized_offset_stays_within_its_bound() {
+        let mut rng = crate::rng::event_stream(7, crate::rng::StreamKind::Analysis, 0);
+        let mut worst: Real = 0.0;
+        let edges = [
+            0.0,
+            -1e-12,
+            1e-12,
+            BLOCK_SIZE,
+            BLOCK_SIZE - 1e-12,
+            BLOCK_SIZE + 1e-12,
+        ];
+        let mut check = |offset: Vector| {
+            let error = (Entry::new(offset, 3).offset() - offset).length();
+            assert!(error <= QUANTIZATION_ERROR, "{offset}: {error}");
+            worst = worst.max(error);
+        };
+        for &x in &edges {
+            for &y in &edges {
+                for &z in &edges {
+                    check(Vector::new(x, y, z));
+                }
+            }
+        }
+        for _ in 0..200_000 {
+            check(Vector::new(
+                rng.random_range(0.0..BLOCK_SIZE),
+                rng.random_range(0.0..BLOCK_SIZE),
+                rng.random_range(0.0..BLOCK_SIZE),
+            ));
+        }
+        // Midway between steps on every axis, the worst case the bound is made for.
+        let mid = 1000.5 * OFFSET_STEP;
+        check(Vector::splat(mid));
+        assert!(worst > 0.99 * 0.5 * OFFSET_STEP * 3f64.sqrt(), "{worst}");
+        assert_eq!(Entry::new(Vector::ZERO, 42).index(), 42);
+        assert_eq!(std::mem::size_of::<Entry>(), 10);
+    }
 }

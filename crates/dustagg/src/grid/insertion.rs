@@ -34,10 +34,7 @@ impl SpatialGrid {
         let mut b = self.storage_of(cell);
         let c = local_index(cell);
         let offset = p - block_corner(block_of_cell(cell));
-        let entry = Entry {
-            offset: [offset.x as f32, offset.y as f32, offset.z as f32],
-            index,
-        };
+        let entry = Entry::new(offset, index);
         // The cell's z-plane and its index in the plane.
         let (z, j) = (c / 64, c % 64);
         if b & DENSE_FLAG != 0
