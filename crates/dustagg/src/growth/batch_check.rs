@@ -186,13 +186,13 @@ impl<'a> Verdicts<'a> {
         };
         let first = chunk * CHUNK;
         let end = (first + CHUNK).min(self.arrivals.len());
-        let pairwise = chunk == 0 && self.index.get().is_none();
+        // The first chunk goes pair by pair while the index is still being built.
+        let index = (chunk != 0 || self.index.get().is_some()).then(|| self.index());
         let verdicts = (first..end).fold(DONE, |bits, i| {
             let arrival = &self.arrivals[i];
-            let clear = if pairwise {
-                arrival.is_undisturbed_by(&self.projectiles[..i])
-            } else {
-                self.index().undisturbed_before(arrival, i)
+            let clear = match index {
+                Some(index) => index.undisturbed_before(arrival, i),
+                None => arrival.is_undisturbed_by(&self.projectiles[..i]),
             };
             bits | u32::from(clear) << (i - first)
         });
