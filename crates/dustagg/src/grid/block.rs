@@ -8,8 +8,9 @@ use crate::math::{Real, Vector};
 /// corner quantized to 16 bits an axis (steps of `17 / 65535 = 2.6e-4 r0`). The offset locates
 /// the monomer within [`super::COARSE_ERROR`], enough to reject almost every candidate of a
 /// query without reading its exact centre, which lives in the grid's insertion-ordered array.
-/// Ten bytes where the exact centre and index take 32: a BPCA cast at 10^8 monomers reads its
-/// entries from memory, not from the caches, so their size is what it waits on.
+/// Ten bytes (sixteen with `f32` offsets, 32 with the exact centre): a BPCA cast reads its
+/// entries from memory rather than the caches, and fewer bytes mean fewer misses (BPCA 10^7
+/// ran faster with them; at 10^8 each miss's page walk dominates and the time stayed the same).
 #[derive(Clone, Copy, Debug)]
 #[repr(C, packed(2))]
 pub(super) struct Entry {
