@@ -186,8 +186,12 @@ impl<'a> Verdicts<'a> {
         };
         let first = chunk * CHUNK;
         let end = (first + CHUNK).min(self.arrivals.len());
-        // The first chunk goes pair by pair while the index is still being built.
-        let index = (chunk != 0 || self.index.get().is_some()).then(|| self.index());
+        // The first chunk goes pair by pair unless the index is already built.
+        let index = if chunk == 0 {
+            self.index.get()
+        } else {
+            Some(self.index())
+        };
         let verdicts = (first..end).fold(DONE, |bits, i| {
             let arrival = &self.arrivals[i];
             let clear = match index {
