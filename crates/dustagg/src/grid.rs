@@ -28,6 +28,7 @@ use rustc_hash::FxHashMap;
 mod block;
 mod dense_index;
 mod insertion;
+mod lookahead;
 
 /// Edge length of a grid cell, in units of `r0`.
 pub const CELL_SIZE: Real = 2.125;

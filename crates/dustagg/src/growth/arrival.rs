@@ -16,9 +16,10 @@ use crate::math::{
 };
 use crate::motion::{RigidMotion, ThermalBody, ThermalEncounter};
 use crate::query::{
-    aggregate_cast, rotating_cast, sphere_cast, time_of_approach, SPIN_CONTACT_TOLERANCE,
+    aggregate_cast, prefetch_cast, rotating_cast, sphere_cast, time_of_approach,
+    SPIN_CONTACT_TOLERANCE,
 };
-use crate::rng::{derived_seed, event_stream, trajectory_stream, StreamKind};
+use crate::rng::{derived_seed, event_stream, trajectory_stream, EventRng, StreamKind};
 use std::cell::RefCell;
 
 /// A sequential run: where projectiles come from, the seed, the family of event streams, and
@@ -182,6 +183,103 @@ pub(crate) fn arrive_spinning(
     (hit.members, k + 1)
 }
 
+/// The launch of a projectile of radius `projectile_radius` at the launch sphere of `radius`:
+/// the radius of the disk its trajectories start on, how far behind the sphere's centre that
+/// disk lies, and how far a trajectory is searched.
+#[inline]
+fn launch_geometry(radius: Real, projectile_radius: Real) -> (Real, Real, Real) {
+    let disk_radius = radius + projectile_radius + CONTACT_DISTANCE;
+    let start_distance = disk_radius + 1.0;
+    (disk_radius, start_distance, 2.0 * start_distance)
+}
+
+/// A trajectory's start and direction: a random direction, and a start on the disk of
+/// `disk_radius` across it, `start_distance` behind the launch sphere's centre `center`.
+#[inline]
+fn draw_launch(
+    rng: &mut EventRng,
+    center: Point,
+    disk_radius: Real,
+    start_distance: Real,
+) -> (Point, Vector) {
+    let direction = random_unit_vector(rng);
+    let origin = center + launch_offset(rng, direction, disk_radius, start_distance);
+    (origin, direction)
+}
+
+/// The first trajectory of an event of single monomers, drawn ahead of its cast, with the
+/// event's stream as it is after the draw.
+struct FirstLaunch {
+    rng: EventRng,
+    origin: Point,
+    direction: Vector,
+}
+
+/// The first trajectory of event `j` of a run of single monomers, as [`arrive`] draws it;
+/// `None` for other projectiles.
+fn first_launch(center: Point, radius: Real, run: &SequentialRun, j: u64) -> Option<FirstLaunch> {
+    if run.source.size() != 1 {
+        return None;
+    }
+    let mut rng = event_stream(run.seed, run.kind, j);
+    let (disk_radius, start_distance, _) = launch_geometry(radius, 0.0);
+    let (origin, direction) = draw_launch(&mut rng, center, disk_radius, start_distance);
+    Some(FirstLaunch {
+        rng,
+        origin,
+        direction,
+    })
+}
+
+/// Arrivals made in order by one worker. On a grid of at least `prefetch_from` monomers, the
+/// memory of each event's first cast is asked for while the event before it runs
+/// ([`prefetch_cast`]): there a cast's lines come from memory, each a few hundred nanoseconds,
+/// and asked for ahead they arrive together; on smaller grids it costs more instructions
+/// than it saves. The arrivals are those of [`arrive`]: an event's first trajectory is drawn
+/// ahead from its own stream, which the event then goes on with.
+pub(crate) struct ArrivalsInOrder {
+    prefetch_from: usize,
+    /// The next event and its first trajectory, drawn and prefetched.
+    next: Option<(u64, FirstLaunch)>,
+}
+
+impl ArrivalsInOrder {
+    /// A worker's arrivals, prefetched on grids of at least `prefetch_from` monomers.
+    pub(crate) fn new(prefetch_from: usize) -> Self {
+        Self {
+            prefetch_from,
+            next: None,
+        }
+    }
+
+    /// Event `j` of the batch that ends before `end`, from the launch sphere `(center,
+    /// radius)`.
+    pub(crate) fn arrive(
+        &mut self,
+        grid: &SpatialGrid,
+        (center, radius): (Point, Real),
+        run: &SequentialRun,
+        j: u64,
+        end: u64,
+    ) -> Arrival {
+        if grid.len() < self.prefetch_from {
+            return arrive(grid, center, radius, run, j);
+        }
+        let first = match self.next.take() {
+            Some((i, first)) if i == j => Some(first),
+            _ => None,
+        };
+        if j + 1 < end {
+            if let Some(next) = first_launch(center, radius, run, j + 1) {
+                let (_, _, reach) = launch_geometry(radius, 0.0);
+                prefetch_cast(grid, next.origin, next.direction, reach);
+                self.next = Some((j + 1, next));
+            }
+        }
+        arrive_drawn(grid, center, radius, run, j, first)
+    }
+}
+
 /// Event `j`: draws trajectories aimed at the launch sphere `(center, radius)` until the
 /// projectile touches the target.
 pub(crate) fn arrive(
@@ -191,7 +289,22 @@ pub(crate) fn arrive(
     run: &SequentialRun,
     j: u64,
 ) -> Arrival {
-    let mut rng = event_stream(run.seed, run.kind, j);
+    arrive_drawn(grid, center, radius, run, j, None)
+}
+
+/// [`arrive`], with the first trajectory `first` already drawn ([`first_launch`]).
+fn arrive_drawn(
+    grid: &SpatialGrid,
+    center: Point,
+    radius: Real,
+    run: &SequentialRun,
+    j: u64,
+    mut first: Option<FirstLaunch>,
+) -> Arrival {
+    let mut rng = match &first {
+        Some(first) => first.rng.clone(),
+        None => event_stream(run.seed, run.kind, j),
+    };
     // Single monomers (PCA) are not asked of the source: they need no allocation.
     let projectile = if run.source.size() == 1 {
         Projectile {
@@ -202,17 +315,17 @@ pub(crate) fn arrive(
         run.source.projectile(j)
     };
     let projectile_radius = projectile.radius;
-    let disk_radius = radius + projectile_radius + CONTACT_DISTANCE;
-    let start_distance = disk_radius + 1.0;
-    let reach = 2.0 * start_distance;
+    let (disk_radius, start_distance, reach) = launch_geometry(radius, projectile_radius);
     let single = projectile.members.len() <= 1;
     let mut members = projectile.members;
     let body = if single { Vec::new() } else { members.clone() };
     let mut misses = Vec::new();
     loop {
         let rotation = (!single).then(|| random_rotation(&mut rng));
-        let direction = random_unit_vector(&mut rng);
-        let origin = center + launch_offset(&mut rng, direction, disk_radius, start_distance);
+        let (origin, direction) = match first.take() {
+            Some(first) => (first.origin, first.direction),
+            None => draw_launch(&mut rng, center, disk_radius, start_distance),
+        };
         let hit = match rotation {
             None => sphere_cast(grid, origin, direction, reach),
             Some(rotation) => {
@@ -276,5 +389,64 @@ pub(crate) fn arrive(
                 reach,
             }),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::growth::body::Monomers;
+
+    fn same_trajectory(a: &Trajectory, b: &Trajectory) -> bool {
+        a.origin == b.origin && a.direction == b.direction && a.reach == b.reach
+    }
+
+    /// Arrivals made in order, with their first trajectories drawn ahead, are those made one
+    /// by one: every trajectory, missed or hit, and where the monomer sticks. A ball of
+    /// lattice sites, half of them taken, is missed by some first trajectories, so the check
+    /// covers events whose stream goes on after the draw made ahead.
+    #[test]
+    fn arrivals_in_order_are_those_made_one_by_one() {
+        let mut grid = SpatialGrid::new_compact();
+        let mut rng = event_stream(11, StreamKind::PcaMonomer, 0);
+        for x in -6i32..=6 {
+            for y in -6i32..=6 {
+                for z in -6i32..=6 {
+                    let p = Point::new(x as Real, y as Real, z as Real) * 2.0;
+                    if p.length() <= 12.0 && random_unit_vector(&mut rng).x > 0.0 {
+                        grid.insert(p);
+                    }
+                }
+            }
+        }
+        let run = SequentialRun {
+            source: Box::new(Monomers),
+            seed: 5,
+            kind: StreamKind::PcaMonomer,
+            stop: Stop::Monomers(1_000),
+            rotation: false,
+            target_spin: true,
+            brownian: None,
+            migration: Migration::None,
+        };
+        let sphere = (Point::ZERO, grid.radius_about_origin().expect("not empty"));
+        let mut order = ArrivalsInOrder::new(0);
+        let mut missed_first = 0;
+        // Consecutive events, then a gap (a worker that took another share of the batch).
+        for j in (0..40).chain(45..60).chain([70]) {
+            let ahead = order.arrive(&grid, sphere, &run, j, 64);
+            let alone = arrive(&grid, sphere.0, sphere.1, &run, j);
+            assert_eq!(ahead.misses.len(), alone.misses.len(), "event {j}");
+            for (a, b) in ahead.misses.iter().zip(&alone.misses) {
+                assert!(
+                    same_trajectory(a, b),
+                    "event {j}: a missed trajectory differs"
+                );
+            }
+            assert!(same_trajectory(&ahead.hit, &alone.hit), "event {j}");
+            assert_eq!(ahead.center, alone.center, "event {j}");
+            missed_first += usize::from(!alone.misses.is_empty());
+        }
+        assert!(missed_first >= 5, "{missed_first} events missed first");
     }
 }

@@ -18,7 +18,7 @@
 //! speculative sphere is grown by `MIGRATION_REACH`, which bounds how far it can move.
 
 pub(crate) use super::arrival::SequentialRun;
-use super::arrival::{arrive, arrive_spinning, Arrival};
+use super::arrival::{arrive, arrive_spinning, Arrival, ArrivalsInOrder};
 use super::batch_check::{VerdictCursor, Verdicts};
 use super::body::Projectile;
 use super::brownian::TargetBound;
@@ -46,6 +46,11 @@ const MAX_BATCH: usize = 128;
 ///
 /// [`SpatialGrid::prefetch_insert_early`]: crate::grid::SpatialGrid::prefetch_insert_early
 const PREFETCH_AHEAD: usize = 4;
+/// Fewest events that one worker casts in order, each cast's memory asked for while the one
+/// before it runs ([`ArrivalsInOrder`]).
+const LOOKAHEAD_RUN: usize = 8;
+/// Monomers of the target from which casts are prefetched ([`ArrivalsInOrder`]).
+const PREFETCH_CASTS_FROM: usize = 20_000_000;
 const PREFETCH_EARLY: usize = 10;
 /// Brownian arrivals walked speculatively at once, per thread: walks that read the same part of
 /// the target conflict more often in larger batches (each conflict is walked again, one at a
@@ -356,9 +361,14 @@ impl Growing {
         let j = self.next_event;
         let (center, radius) = self.target.bounding_sphere();
         let grid = self.target.grid();
-        let arrivals: Vec<Arrival> = (j..j + batch)
+        let end = j + batch;
+        let arrivals: Vec<Arrival> = (0..batch as usize)
             .into_par_iter()
-            .map(|i| arrive(grid, center, radius, run, i))
+            .with_min_len(LOOKAHEAD_RUN)
+            .map_init(
+                || ArrivalsInOrder::new(PREFETCH_CASTS_FROM),
+                |order, k| order.arrive(grid, (center, radius), run, j + k as u64, end),
+            )
             .collect();
         // Each arrival is checked against the speculative arrivals before it (`Verdicts`).
         // A migrating monomer ends within `MIGRATION_REACH` of its ballistic contact (both lie

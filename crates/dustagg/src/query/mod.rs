@@ -5,12 +5,14 @@
 //! that the two agree exactly.
 
 mod aggregate_cast;
+mod cast_lookahead;
 mod projected_cast;
 mod ray_sphere;
 mod rotating_cast;
 mod sphere_cast;
 
 pub use aggregate_cast::{aggregate_cast, aggregate_cast_brute_force};
+pub(crate) use cast_lookahead::prefetch_cast;
 pub use projected_cast::projected_cast;
 pub use ray_sphere::{time_of_approach, time_of_impact};
 pub use rotating_cast::{

@@ -70,7 +70,7 @@ pub fn sphere_cast_brute_force(
 
 /// The ray's parameter interval inside the grid's bounding box and its sphere about the
 /// origin, both grown by the contact distance.
-fn clip_to_bounds(
+pub(super) fn clip_to_bounds(
     grid: &SpatialGrid,
     origin: Point,
     direction: Vector,
@@ -115,14 +115,20 @@ fn clip_to_bounds(
 }
 
 /// A monotone walk of a ray through a regular lattice of cubes of edge `size`.
-struct Walk {
-    cell: CellCoord,
+pub(super) struct Walk {
+    pub(super) cell: CellCoord,
     step: [i64; 3],
     next: [Real; 3],
 }
 
 impl Walk {
-    fn new(origin: Point, direction: Vector, inverse: Vector, start: Real, size: Real) -> Self {
+    pub(super) fn new(
+        origin: Point,
+        direction: Vector,
+        inverse: Vector,
+        start: Real,
+        size: Real,
+    ) -> Self {
         let p = origin + direction * start;
         let cell = [
             floor_to_i64(p.x / size),
@@ -159,7 +165,7 @@ impl Walk {
 
     /// Ray parameter at which the walk leaves the current cube.
     #[inline]
-    fn exit(&self) -> Real {
+    pub(super) fn exit(&self) -> Real {
         earlier(earlier(self.next[0], self.next[1]), self.next[2])
     }
 
@@ -167,7 +173,7 @@ impl Walk {
     /// constant indices: indexing the walk by a computed axis kept it in memory, and each
     /// step waited on the store of the one before.
     #[inline]
-    fn advance(&mut self, origin: Point, inverse: Vector, size: Real) -> usize {
+    pub(super) fn advance(&mut self, origin: Point, inverse: Vector, size: Real) -> usize {
         let [nx, ny, nz] = self.next;
         if nx <= ny && nx <= nz {
             self.cell[0] += self.step[0];
