@@ -46,9 +46,6 @@ const MAX_BATCH: usize = 128;
 ///
 /// [`SpatialGrid::prefetch_insert_early`]: crate::grid::SpatialGrid::prefetch_insert_early
 const PREFETCH_AHEAD: usize = 4;
-/// Fewest events that one worker casts in order, each cast's memory asked for while the one
-/// before it runs ([`ArrivalsInOrder`]).
-const LOOKAHEAD_RUN: usize = 8;
 /// Monomers of the target from which casts are prefetched ([`ArrivalsInOrder`]).
 const PREFETCH_CASTS_FROM: usize = 20_000_000;
 const PREFETCH_EARLY: usize = 10;
@@ -364,7 +361,6 @@ impl Growing {
         let end = j + batch;
         let arrivals: Vec<Arrival> = (0..batch as usize)
             .into_par_iter()
-            .with_min_len(LOOKAHEAD_RUN)
             .map_init(
                 || ArrivalsInOrder::new(PREFETCH_CASTS_FROM),
                 |order, k| order.arrive(grid, (center, radius), run, j + k as u64, end),

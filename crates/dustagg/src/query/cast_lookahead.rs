@@ -13,7 +13,9 @@ const STORED_BLOCKS: usize = 4;
 
 /// Asks for the near masks, entry headers and cell tables of the first stored blocks that the
 /// cast of a unit sphere from `origin` along the unit vector `direction` (at most
-/// `max_distance`) will walk.
+/// `max_distance`) will walk. Kept out of line, and the clip and the walk's start it shares with
+/// the cast marked `#[inline]`: without, the cast itself compiled to 10% more instructions.
+#[inline(never)]
 pub(crate) fn prefetch_cast(
     grid: &SpatialGrid,
     origin: Point,

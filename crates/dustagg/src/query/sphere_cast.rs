@@ -70,6 +70,7 @@ pub fn sphere_cast_brute_force(
 
 /// The ray's parameter interval inside the grid's bounding box and its sphere about the
 /// origin, both grown by the contact distance.
+#[inline]
 pub(super) fn clip_to_bounds(
     grid: &SpatialGrid,
     origin: Point,
@@ -122,6 +123,7 @@ pub(super) struct Walk {
 }
 
 impl Walk {
+    #[inline]
     pub(super) fn new(
         origin: Point,
         direction: Vector,
