@@ -299,11 +299,11 @@ fn arrive_drawn(
     radius: Real,
     run: &SequentialRun,
     j: u64,
-    mut first: Option<FirstLaunch>,
+    first: Option<FirstLaunch>,
 ) -> Arrival {
-    let mut rng = match &first {
-        Some(first) => first.rng.clone(),
-        None => event_stream(run.seed, run.kind, j),
+    let (mut rng, mut first_ray) = match first {
+        Some(f) => (f.rng, Some((f.origin, f.direction))),
+        None => (event_stream(run.seed, run.kind, j), None),
     };
     // Single monomers (PCA) are not asked of the source: they need no allocation.
     let projectile = if run.source.size() == 1 {
@@ -322,8 +322,8 @@ fn arrive_drawn(
     let mut misses = Vec::new();
     loop {
         let rotation = (!single).then(|| random_rotation(&mut rng));
-        let (origin, direction) = match first.take() {
-            Some(first) => (first.origin, first.direction),
+        let (origin, direction) = match first_ray.take() {
+            Some(ray) => ray,
             None => draw_launch(&mut rng, center, disk_radius, start_distance),
         };
         let hit = match rotation {

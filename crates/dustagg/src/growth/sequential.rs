@@ -46,9 +46,9 @@ const MAX_BATCH: usize = 128;
 ///
 /// [`SpatialGrid::prefetch_insert_early`]: crate::grid::SpatialGrid::prefetch_insert_early
 const PREFETCH_AHEAD: usize = 4;
+const PREFETCH_EARLY: usize = 10;
 /// Monomers of the target from which casts are prefetched ([`ArrivalsInOrder`]).
 const PREFETCH_CASTS_FROM: usize = 20_000_000;
-const PREFETCH_EARLY: usize = 10;
 /// Brownian arrivals walked speculatively at once, per thread: walks that read the same part of
 /// the target conflict more often in larger batches (each conflict is walked again, one at a
 /// time), and smaller ones leave threads idle at the end of a batch. Counted on DLA of 10^5:
