@@ -18,14 +18,11 @@ use super::trials::first_success;
 use super::GrowthError;
 use crate::aggregate::{center_of_mass, max_center_distance, Aggregate};
 use crate::grid::SpatialGrid;
-use crate::math::{
-    launch_offset, random_rotation, random_unit_vector, Point, Real, CONTACT_DISTANCE,
-};
+use crate::math::{launch_offset, random_rotation, random_unit_vector, Point, CONTACT_DISTANCE};
 use crate::motion::{RigidMotion, ThermalBody, ThermalEncounter};
-use crate::query::{projected_cast, rotating_cast, SPIN_CONTACT_TOLERANCE};
+use crate::query::{projected_cast_placed, rotating_cast, PlacedBody, SPIN_CONTACT_TOLERANCE};
 use crate::rng::{derived_seed, event_stream, trajectory_stream, EventRng, StreamKind};
 use rayon::prelude::*;
-use std::cell::Cell;
 
 /// Monomers of work between two polls of [`Progress::stop_requested`]: a whole level of a run
 /// of 2^20 monomers, so such runs share out each level at once (about a second at most between
@@ -246,57 +243,31 @@ fn collision(
 fn collide(a: &[Point], b: &mut [Point], rng: &mut EventRng) -> u64 {
     let radius_a = max_center_distance(a, Point::ZERO);
     let radius_b = max_center_distance(b, Point::ZERO);
-    let start_distance = radius_a + radius_b + CONTACT_DISTANCE + 1.0;
-    // Taken out while in use: a large collision's cast runs on rayon, and this thread may run
-    // another collision meanwhile, which then finds the buffer empty.
-    let mut moved = MOVED.take();
-    moved.clear();
-    moved.resize(b.len(), Point::ZERO);
-    let trajectories =
-        collide_by_trials(a, b, &mut moved, rng, radius_a + radius_b, start_distance);
-    if moved.capacity() <= KEPT_MOVED {
-        MOVED.set(moved);
-    }
-    trajectories
-}
-
-/// The largest buffer [`MOVED`] keeps (1.5 MB): the large collisions are few, and their
-/// buffers are not kept after them.
-const KEPT_MOVED: usize = 1 << 16;
-
-thread_local! {
-    /// The moving cluster of a trajectory, per worker thread: the first levels make millions of
-    /// collisions of a few monomers, for which a new vector each was a tenth of the time.
-    static MOVED: Cell<Vec<Point>> = const { Cell::new(Vec::new()) };
-}
-
-/// The trajectories of [`collide`], with `moved` (as long as `b`) to place `b` in.
-fn collide_by_trials(
-    a: &[Point],
-    b: &mut [Point],
-    moved: &mut [Point],
-    rng: &mut EventRng,
-    radii: Real,
-    start_distance: Real,
-) -> u64 {
+    let radii = radius_a + radius_b;
+    let start_distance = radii + CONTACT_DISTANCE + 1.0;
     let mut trajectories = 0;
     loop {
         trajectories += 1;
         let rotation = random_rotation(rng);
         let direction = random_unit_vector(rng);
         let offset = launch_offset(rng, direction, radii + CONTACT_DISTANCE, start_distance);
-        for (m, q) in moved.iter_mut().zip(b.iter()) {
-            *m = rotation * *q + offset;
-        }
-        if let Some(hit) = projected_cast(a, moved, direction, 2.0 * start_distance) {
+        let body = PlacedBody::moved(b, rotation, offset);
+        if let Some(hit) = projected_cast_placed(a, body, direction, 2.0 * start_distance) {
+            // Placed as the cast placed it, then moved to the contact.
             let shift = direction * hit.time_of_impact;
-            for (q, m) in b.iter_mut().zip(moved.iter()) {
-                *q = *m + shift;
+            let stick = |q: &mut Point| *q = (rotation * *q + offset) + shift;
+            if b.len() < PLACED_IN_PARALLEL_FROM {
+                b.iter_mut().for_each(stick);
+            } else {
+                b.par_iter_mut().with_min_len(1 << 13).for_each(stick);
             }
             return trajectories;
         }
     }
 }
+
+/// Moving clusters from which the monomers are stuck on in parallel.
+const PLACED_IN_PARALLEL_FROM: usize = 1 << 15;
 
 /// Sticks cluster `b` onto cluster `a` (both in their centre-of-mass frames) with thermal
 /// translation and spin of both; `b` is returned in `a`'s body frame at contact. Each

@@ -13,7 +13,7 @@ mod sphere_cast;
 
 pub use aggregate_cast::{aggregate_cast, aggregate_cast_brute_force};
 pub(crate) use cast_lookahead::prefetch_cast;
-pub use projected_cast::projected_cast;
+pub use projected_cast::{projected_cast, projected_cast_placed, PlacedBody};
 pub use ray_sphere::{time_of_approach, time_of_impact};
 pub use rotating_cast::{
     rotating_cast, rotating_cast_brute_force, rotating_cast_until, RotatingBody, RotatingHit,
