@@ -143,7 +143,10 @@ impl PlaneBox {
     }
 
     fn union(self, other: Self) -> Self {
-        self.with(other.low).with(other.high)
+        Self {
+            low: (self.low.0.min(other.low.0), self.low.1.min(other.low.1)),
+            high: (self.high.0.max(other.high.0), self.high.1.max(other.high.1)),
+        }
     }
 
     fn grown(self, by: Real) -> Self {
@@ -178,22 +181,34 @@ fn projected_box(points: &[Point], projector: &Projector) -> PlaneBox {
 
 /// The indices of `points` whose projections lie in `window`, in order, with their box.
 fn clipped(points: &[Point], projector: &Projector, window: PlaneBox) -> (Vec<u32>, PlaneBox) {
-    let keep = |(i, q): (usize, &Point)| {
-        let p = projector.project(*q);
-        window.contains(p).then_some((i as u32, p))
+    let clip = |first: usize, points: &[Point]| {
+        let mut kept = Vec::new();
+        let mut bounds = PlaneBox::EMPTY;
+        for (i, q) in (first..).zip(points) {
+            let p = projector.project(*q);
+            if window.contains(p) {
+                kept.push(i as u32);
+                bounds = bounds.with(p);
+            }
+        }
+        (kept, bounds)
     };
-    let kept: Vec<(u32, (Real, Real))> = if points.len() < PARALLEL_PROJECTION_FROM {
-        points.iter().enumerate().filter_map(keep).collect()
-    } else {
-        points
-            .par_iter()
-            .enumerate()
-            .with_min_len(PARALLEL_PROJECTION_FROM / 4)
-            .filter_map(keep)
-            .collect()
-    };
-    let bounds = kept.iter().fold(PlaneBox::EMPTY, |b, &(_, p)| b.with(p));
-    (kept.into_iter().map(|(i, _)| i).collect(), bounds)
+    if points.len() < PARALLEL_PROJECTION_FROM {
+        return clip(0, points);
+    }
+    let chunk = PARALLEL_PROJECTION_FROM / 4;
+    let parts: Vec<(Vec<u32>, PlaneBox)> = points
+        .par_chunks(chunk)
+        .enumerate()
+        .map(|(k, points)| clip(k * chunk, points))
+        .collect();
+    let mut kept = Vec::with_capacity(parts.iter().map(|(k, _)| k.len()).sum());
+    let mut bounds = PlaneBox::EMPTY;
+    for (part, part_bounds) in parts {
+        kept.extend_from_slice(&part);
+        bounds = bounds.union(part_bounds);
+    }
+    (kept, bounds)
 }
 
 /// First contact of the rigid body `members` moving along the unit vector `direction` by at
@@ -328,13 +343,19 @@ impl ProjectedBins {
             order: vec![0; candidates.len()],
         };
         // At most 4 N + 64 bins: u32 keys for any N the index type allows.
-        let keys: Vec<u32> = candidates
-            .iter()
-            .map(|&i| {
-                let (u, v) = project(i);
-                bins.bin_of(u, v) as u32
-            })
-            .collect();
+        let key = |&i: &u32| {
+            let (u, v) = project(i);
+            bins.bin_of(u, v) as u32
+        };
+        let keys: Vec<u32> = if candidates.len() < PARALLEL_PROJECTION_FROM {
+            candidates.iter().map(key).collect()
+        } else {
+            candidates
+                .par_iter()
+                .with_min_len(PARALLEL_PROJECTION_FROM / 4)
+                .map(key)
+                .collect()
+        };
         for &k in &keys {
             bins.starts[k as usize + 2] += 1;
         }
@@ -505,12 +526,20 @@ mod tests {
         }
     }
 
-    /// The projections split between threads give the serial box and clipping.
+    /// The projections split between threads give the serial box and clipping, also when
+    /// some of the threads' shares keep nothing (the first points lie far outside).
     #[test]
     fn parallel_projections_equal_serial_ones() {
         let mut rng = event_stream(9, StreamKind::Analysis, 4);
         let points: Vec<Point> = (0..3 * PARALLEL_PROJECTION_FROM)
-            .map(|_| random_unit_vector(&mut rng) * 100.0 * rng.random::<f64>())
+            .map(|k| {
+                let far = if k < PARALLEL_PROJECTION_FROM / 2 {
+                    Vector::splat(1e4)
+                } else {
+                    Vector::ZERO
+                };
+                random_unit_vector(&mut rng) * 100.0 * rng.random::<f64>() + far
+            })
             .collect();
         let body = PlacedBody::moved(&points, random_rotation(&mut rng), Vector::splat(3.0));
         let projector = body.projector(orthonormal_basis(random_unit_vector(&mut rng)));
@@ -518,7 +547,9 @@ mod tests {
             .iter()
             .fold(PlaneBox::EMPTY, |b, q| b.with(projector.project(*q)));
         assert_eq!(projected_box(&points, &projector), serial);
-        let window = serial.grown(-60.0);
+        let window = PlaneBox::EMPTY
+            .with(projector.project(Point::splat(-50.0)))
+            .with(projector.project(Point::splat(50.0)));
         let expected: Vec<u32> = (0..points.len() as u32)
             .filter(|&i| window.contains(projector.project(points[i as usize])))
             .collect();
