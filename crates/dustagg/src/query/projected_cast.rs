@@ -32,6 +32,8 @@ const REACH: Real = CONTACT_DISTANCE + SELECTION_MARGIN;
 /// Bodies with at most this many pairs of spheres are cast pair by pair, which costs less
 /// than binning them (the small clusters of the first CCA levels, by the million).
 const PAIRS_BY_BRUTE_FORCE: usize = 256;
+/// Bodies cast pair by pair with at least this many pairs are clipped first.
+const CLIP_PAIRS_FROM: usize = 16;
 /// Moving bodies with fewer members left after the clipping are cast on the calling thread
 /// alone.
 const PARALLEL_FROM: usize = 512;
@@ -280,15 +282,30 @@ pub fn projected_cast_placed(
         .reduce_with(|a, b| if b.precedes(&a) { b } else { a })
 }
 
-/// Every pair, each sphere of `body` placed once.
+/// Every pair, each sphere of `body` placed once. From [`CLIP_PAIRS_FROM`] pairs on, the
+/// moving spheres whose projections lie beyond the fixed body's box (grown by the reach) are
+/// left out first, without being placed.
 fn cast_pair_by_pair(
     targets: &[Point],
     body: PlacedBody,
     direction: Vector,
     max_distance: Real,
 ) -> Option<CastHit> {
+    let clip = (targets.len() * body.len() >= CLIP_PAIRS_FROM).then(|| {
+        let basis = orthonormal_basis(direction);
+        let fixed = PlacedBody::at(targets).projector(basis);
+        let window = targets
+            .iter()
+            .fold(PlaneBox::EMPTY, |b, c| b.with(fixed.project(*c)));
+        (body.projector(basis), window.grown(REACH))
+    });
     let mut best = BestHit::new(max_distance);
     for j in 0..body.len() {
+        if let Some((moving, window)) = &clip {
+            if !window.contains(moving.project(body.members[j])) {
+                continue;
+            }
+        }
         let q = body.position(j);
         for (i, c) in targets.iter().enumerate() {
             if let Some(t) = time_of_impact(q, direction, *c) {
