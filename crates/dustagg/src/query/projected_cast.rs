@@ -19,8 +19,9 @@
 //! ([`PlacedBody`]), and only the spheres that reach the exact test are placed in space.
 
 use super::{ray_sphere::time_of_impact, BestHit, CastHit};
-use crate::math::CONTACT_DISTANCE;
-use crate::math::{floor_to_i64, orthonormal_basis, Point, Real, Rotation, Vector};
+use crate::math::{
+    floor_to_i64, orthonormal_basis, Point, Real, Rotation, Vector, CONTACT_DISTANCE,
+};
 use rayon::prelude::*;
 
 /// Margin by which projected candidates are over-selected before the exact test. It covers
