@@ -253,11 +253,11 @@ pub fn projected_cast_placed(
     if members.is_empty() {
         return None;
     }
-    let (candidates, _) = clipped(targets, &fixed, reached.grown(REACH));
+    let (candidates, bounds) = clipped(targets, &fixed, reached.grown(REACH));
     if candidates.is_empty() {
         return None;
     }
-    let bins = ProjectedBins::new(targets, &candidates, &fixed);
+    let bins = ProjectedBins::new(targets, &candidates, bounds, &fixed);
     let cast = |best: &mut BestHit, j: u32| {
         let q = body.members[j as usize];
         bins.cast(targets, &body, j, moving.project(q), direction, best);
@@ -294,10 +294,7 @@ fn cast_pair_by_pair(
 ) -> Option<CastHit> {
     let clip = (targets.len() * body.len() >= CLIP_PAIRS_FROM).then(|| {
         let basis = orthonormal_basis(direction);
-        let fixed = PlacedBody::at(targets).projector(basis);
-        let window = targets
-            .iter()
-            .fold(PlaneBox::EMPTY, |b, c| b.with(fixed.project(*c)));
+        let window = projected_box(targets, &PlacedBody::at(targets).projector(basis));
         (body.projector(basis), window.grown(REACH))
     });
     let mut best = BestHit::new(max_distance);
@@ -334,12 +331,10 @@ struct ProjectedBins {
 }
 
 impl ProjectedBins {
-    /// Bins over the fixed spheres `candidates` (indices into `targets`, at least one).
-    fn new(targets: &[Point], candidates: &[u32], projector: &Projector) -> Self {
+    /// Bins over the fixed spheres `candidates` (indices into `targets`, at least one), whose
+    /// projections have the box `bounds`.
+    fn new(targets: &[Point], candidates: &[u32], bounds: PlaneBox, projector: &Projector) -> Self {
         let project = |i: u32| projector.project(targets[i as usize]);
-        let bounds = candidates
-            .iter()
-            .fold(PlaneBox::EMPTY, |b, &i| b.with(project(i)));
         let (low, high) = (bounds.low, bounds.high);
         // Bins at least one reach wide, and no more bins than a few per sphere even for
         // elongated bodies.
@@ -442,15 +437,17 @@ mod tests {
     use crate::rng::{event_stream, StreamKind};
     use rand::RngExt;
 
+    /// `n` points uniform in a ball of radius `scale` about the origin.
+    fn cloud(n: usize, scale: f64, rng: &mut crate::rng::EventRng) -> Vec<Point> {
+        (0..n)
+            .map(|_| random_unit_vector(rng) * scale * rng.random::<f64>().cbrt())
+            .collect()
+    }
+
     #[test]
     fn agrees_with_brute_force_on_random_clouds() {
         for case in 0..200u64 {
             let mut rng = event_stream(case, StreamKind::Analysis, 2);
-            let cloud = |n: usize, scale: f64, rng: &mut crate::rng::EventRng| -> Vec<Point> {
-                (0..n)
-                    .map(|_| random_unit_vector(rng) * scale * rng.random::<f64>().cbrt())
-                    .collect()
-            };
             let n_targets = rng.random_range(1..150);
             let targets = cloud(n_targets, rng.random_range(2.0..40.0), &mut rng);
             for _ in 0..10 {
@@ -483,11 +480,6 @@ mod tests {
         let mut in_parallel = 0;
         for case in 0..60u64 {
             let mut rng = event_stream(case, StreamKind::Analysis, 3);
-            let cloud = |n: usize, scale: f64, rng: &mut crate::rng::EventRng| -> Vec<Point> {
-                (0..n)
-                    .map(|_| random_unit_vector(rng) * scale * rng.random::<f64>().cbrt())
-                    .collect()
-            };
             let targets = cloud(
                 rng.random_range(1..400),
                 rng.random_range(4.0..30.0),
