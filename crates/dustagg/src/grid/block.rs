@@ -26,12 +26,23 @@ const OFFSET_STEP: Real = BLOCK_SIZE / u16::MAX as Real;
 /// with room for the rounding of the division and the clamp at the block's faces.
 pub(super) const QUANTIZATION_ERROR: Real = 0.5 * OFFSET_STEP * 1.7321 * 1.001;
 
+/// `x.round().clamp(0.0, 65535.0) as u16`, bit for bit, without the library call that
+/// `round` compiles to on baseline x86-64 (about a twentieth of an insertion's instructions):
+/// on `[0, 65535]` the truncation is exact, and the fraction left decides, half away from
+/// zero. NaN goes to 0, as the cast of the clamped NaN does.
+#[inline]
+fn quantize_step(x: Real) -> u16 {
+    let x = x.clamp(0.0, u16::MAX as Real);
+    let whole = x as u32;
+    (whole + u32::from(x - Real::from(whole) >= 0.5)) as u16
+}
+
 impl Entry {
     /// The entry of monomer `index` at `offset` from its block's lower corner (each
     /// coordinate in `[0, 17]` up to rounding; what lies outside is clamped to the block).
     #[inline]
     pub(super) fn new(offset: Vector, index: u32) -> Self {
-        let quantize = |v: Real| (v / OFFSET_STEP).round().clamp(0.0, u16::MAX as Real) as u16;
+        let quantize = |v: Real| quantize_step(v / OFFSET_STEP);
         Self {
             offset: [quantize(offset.x), quantize(offset.y), quantize(offset.z)],
             index,
@@ -260,6 +271,43 @@ pub(super) fn insert_with_little_slack(entries: &mut Vec<Entry>, at: usize, entr
 mod tests {
     use super::*;
     use rand::RngExt;
+
+    /// The quantization equals `round().clamp(0, 65535)` at and beside every half step, at
+    /// the ends of the range, beyond them and for NaN.
+    #[test]
+    fn quantize_step_rounds_as_round_does() {
+        let reference = |x: Real| x.round().clamp(0.0, u16::MAX as Real) as u16;
+        let mut values = vec![
+            Real::NAN,
+            Real::NEG_INFINITY,
+            Real::INFINITY,
+            -0.0,
+            -0.49,
+            -0.5,
+            -0.51,
+            -1.5,
+            65534.5,
+            65535.0,
+            65535.49,
+            65535.5,
+            65536.0,
+            1e300,
+        ];
+        // The doubles just below and above a positive `x`.
+        let below = |x: Real| Real::from_bits(x.to_bits() - 1);
+        let above = |x: Real| Real::from_bits(x.to_bits() + 1);
+        for k in (1..65536).step_by(7).chain([2, 3, 65533, 65534]) {
+            let (whole, half) = (k as Real, k as Real + 0.5);
+            values.extend([whole, below(whole), above(whole)]);
+            values.extend([half, below(half), above(half)]);
+        }
+        values.extend([0.0, 0.5, below(0.5), above(0.5), above(0.0)]);
+        let mut rng = crate::rng::event_stream(11, crate::rng::StreamKind::Analysis, 0);
+        values.extend((0..100_000).map(|_| rng.random_range(-2.0..65537.0)));
+        for x in values {
+            assert_eq!(quantize_step(x), reference(x), "{x:e}");
+        }
+    }
 
     /// The decoded offset lies within `QUANTIZATION_ERROR` of the stored one everywhere in
     /// the block, at its faces and corners too, and at most a little beyond them (rounding).

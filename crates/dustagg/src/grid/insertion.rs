@@ -144,11 +144,14 @@ impl SpatialGrid {
                     } else {
                         self.storage_of([cell[0] + bx, cell[1] + by, cell[2] + bz])
                     };
+                    // One byte a row: the row's bits, repeated in the bytes of rows y0..=y1
+                    // (a product of a byte and 0x01, 0x0101 or 0x010101 never carries).
                     let row = ((1u64 << (x1 - x0 + 1)) - 1) << x0;
-                    let plane = (y0..=y1).fold(0u64, |m, y| m | row << (BLOCK_CELLS * y));
+                    let rows = [0x01, 0x0101, 0x01_0101][(y1 - y0) as usize] << (BLOCK_CELLS * y0);
+                    let plane = row * rows;
                     let near = self.near_mut(b);
-                    for z in z0..=z1 {
-                        near[z as usize] |= plane;
+                    for word in &mut near[z0 as usize..z1 as usize + 1] {
+                        *word |= plane;
                     }
                 }
             }
