@@ -28,6 +28,7 @@ use rustc_hash::FxHashMap;
 mod block;
 mod dense_index;
 mod insertion;
+pub(crate) use insertion::InsertSite;
 mod lookahead;
 
 /// Edge length of a grid cell, in units of `r0`.

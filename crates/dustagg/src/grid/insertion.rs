@@ -12,6 +12,13 @@ use super::{
 };
 use crate::math::Point;
 
+/// Where a point's insertion will go, as [`SpatialGrid::prefetch_insert_early`] found it: the
+/// storage of its block and its local cell, if the block was stored then. The second step of
+/// the prefetch reads this instead of looking the block up again; insertions made in between
+/// can only make the hint miss.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct InsertSite(Option<(u32, usize)>);
+
 impl SpatialGrid {
     /// Stores a point and returns its index (insertion order).
     ///
@@ -86,9 +93,10 @@ impl SpatialGrid {
     /// The first of two steps of [`SpatialGrid::prefetch_insert`], made further ahead: asks
     /// for the block's near mask, its cell table from `p`'s plane on and its entry vector's
     /// header, so that the second step reads them without waiting. A hint only.
-    pub(crate) fn prefetch_insert_early(&self, p: Point) {
-        let Some((b, c)) = self.stored_cell_of(p) else {
-            return;
+    pub(crate) fn prefetch_insert_early(&self, p: Point) -> InsertSite {
+        let site = InsertSite(self.stored_cell_of(p));
+        let Some((b, c)) = site.0 else {
+            return site;
         };
         if b & DENSE_FLAG != 0 {
             let d = (b & !DENSE_FLAG) as usize;
@@ -99,33 +107,48 @@ impl SpatialGrid {
             let block = &self.blocks[b as usize];
             prefetch_lines(std::slice::from_ref(block));
         }
+        site
     }
 
-    /// Asks the memory system for what inserting `p` will touch: the entries that the
+    /// Asks the memory system for what inserting at `site` will touch: the entries that the
     /// insertion shifts, found from the cell table that [`SpatialGrid::prefetch_insert_early`]
     /// asked for. The in-order commit of a batch calls this a few arrivals ahead, so that its
     /// serial insertions do not each wait on memory in turn. A hint only: it changes nothing.
-    pub(crate) fn prefetch_insert(&self, p: Point) {
-        let Some((b, c)) = self.stored_cell_of(p) else {
+    pub(crate) fn prefetch_insert(&self, site: InsertSite) {
+        let Some((b, c)) = site.0 else {
             return;
         };
-        if b & DENSE_FLAG != 0 {
+        // Storage indices stay valid as the grid grows; a block moved to the other layout
+        // since is left empty there, and a range that no longer exists is skipped.
+        let entries = if b & DENSE_FLAG != 0 {
             let d = (b & !DENSE_FLAG) as usize;
             let (plane, j) = (&self.dense_planes[d][c / 64], c % 64);
-            prefetch_lines(&self.dense[d].entries[plane.run(j / 8, 0, j % 8).end..]);
+            self.dense[d].entries.get(plane.run(j / 8, 0, j % 8).end..)
         } else {
             let block = &self.blocks[b as usize];
-            prefetch_lines(&block.entries[block.start(c)..]);
-        }
+            block.entries.get(block.start(c)..)
+        };
+        prefetch_lines(entries.unwrap_or_default());
     }
 
     /// Sets the near bit of the 27 cells around `cell`, whose block has storage `own`: one
     /// masked OR per z-plane of each block the neighbourhood reaches (one block unless the
     /// cell lies on a block face).
     fn mark_near(&mut self, cell: CellCoord, own: u32) {
+        let last = BLOCK_CELLS - 1;
+        let [x, y, z] = [cell[0] & last, cell[1] & last, cell[2] & last];
+        if (1..last).contains(&x) && (1..last).contains(&y) && (1..last).contains(&z) {
+            // Inside its block (about two cells in five): rows y - 1 ..= y + 1 of cells
+            // x - 1 ..= x + 1 in planes z - 1 ..= z + 1.
+            let plane = (0b111 << (x - 1)) * (0x01_0101 << (BLOCK_CELLS * (y - 1)));
+            let z = z as usize;
+            for word in &mut self.near_mut(own)[z - 1..z + 2] {
+                *word |= plane;
+            }
+            return;
+        }
         // Per axis, the blocks the neighbourhood reaches: (block offset, first and last local
         // coordinate inside that block).
-        let last = BLOCK_CELLS - 1;
         let spans = |axis: usize| -> ([(i64, i64, i64); 2], usize) {
             match cell[axis] & last {
                 0 => ([(-1, last, last), (0, 0, 1)], 2),

@@ -31,6 +31,7 @@ use super::target::{GrowingTarget, TargetBookkeeping};
 use super::{GrowthError, Stop};
 use crate::aggregate::Aggregate;
 use crate::distance_bound::Pending;
+use crate::grid::InsertSite;
 use crate::math::CONTACT_DISTANCE;
 use crate::math::{Point, Real};
 use crate::rng::event_stream;
@@ -47,6 +48,9 @@ const MAX_BATCH: usize = 128;
 /// [`SpatialGrid::prefetch_insert_early`]: crate::grid::SpatialGrid::prefetch_insert_early
 const PREFETCH_AHEAD: usize = 4;
 const PREFETCH_EARLY: usize = 10;
+/// The ring of sites between the two prefetch steps: more than `PREFETCH_EARLY` arrivals.
+const SITES: usize = 16;
+const _: () = assert!(SITES > PREFETCH_EARLY && PREFETCH_EARLY > PREFETCH_AHEAD);
 /// Monomers of the target from which casts are prefetched ([`ArrivalsInOrder`]).
 const PREFETCH_CASTS_FROM: usize = 20_000_000;
 /// Brownian arrivals walked speculatively at once, per thread: walks that read the same part of
@@ -385,8 +389,10 @@ impl Growing {
         // elsewhere than their speculative twins.
         let mut cast_again: Vec<(Point, Real)> = Vec::new();
         let mut cursor = VerdictCursor::new();
-        for &(ahead, _) in speculative.iter().take(PREFETCH_EARLY) {
-            self.target.grid().prefetch_insert_early(ahead);
+        // The sites found by the first prefetch step, by arrival, for the second.
+        let mut sites = [InsertSite::default(); SITES];
+        for (n, &(ahead, _)) in speculative.iter().take(PREFETCH_EARLY).enumerate() {
+            sites[n % SITES] = self.target.grid().prefetch_insert_early(ahead);
         }
         // The other workers make the verdicts ahead of the commit, then spin until it ends
         // instead of going to sleep, so the next batch does not wait for them to wake (a futex
@@ -403,10 +409,13 @@ impl Growing {
             }
             for (n, (i, guess)) in (j..).zip(&arrivals).enumerate() {
                 if let Some(&(ahead, _)) = speculative.get(n + PREFETCH_EARLY) {
-                    self.target.grid().prefetch_insert_early(ahead);
+                    sites[(n + PREFETCH_EARLY) % SITES] =
+                        self.target.grid().prefetch_insert_early(ahead);
                 }
-                if let Some(&(ahead, _)) = speculative.get(n + PREFETCH_AHEAD) {
-                    self.target.grid().prefetch_insert(ahead);
+                if n + PREFETCH_AHEAD < speculative.len() {
+                    self.target
+                        .grid()
+                        .prefetch_insert(sites[(n + PREFETCH_AHEAD) % SITES]);
                 }
                 // A changed launch sphere changes the draws of every later event of the batch.
                 if self.target.bounding_sphere() != (center, radius) {
