@@ -262,6 +262,7 @@ impl SpatialGrid {
     }
 
     /// The storage index of the block holding `cell`, allocating it on first use.
+    #[inline]
     fn storage_of(&mut self, cell: CellCoord) -> u32 {
         // A compact grid's dense index answers for stored blocks without a hash probe.
         if let Some(index) = &self.dense_index {
@@ -270,6 +271,13 @@ impl SpatialGrid {
                 return b;
             }
         }
+        self.storage_from_map(cell)
+    }
+
+    /// [`SpatialGrid::storage_of`] past the dense index: the hash map, which allocates the
+    /// block if it is new.
+    #[inline(never)]
+    fn storage_from_map(&mut self, cell: CellCoord) -> u32 {
         let next = self.blocks.len();
         let index = *self
             .index_of_block

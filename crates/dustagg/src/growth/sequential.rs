@@ -421,7 +421,8 @@ impl Growing {
                 if self.target.bounding_sphere() != (center, radius) {
                     break;
                 }
-                let keep = verdicts.get(n, &mut cursor) && guess.is_undisturbed_by(&cast_again);
+                let keep = verdicts.get(n, &mut cursor)
+                    && (cast_again.is_empty() || guess.is_undisturbed_by(&cast_again));
                 let recast;
                 let (arrival, rest) = if keep {
                     (guess, self.migrated(run, guess, added))
