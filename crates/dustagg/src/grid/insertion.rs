@@ -92,7 +92,8 @@ impl SpatialGrid {
 
     /// The first of two steps of [`SpatialGrid::prefetch_insert`], made further ahead: asks
     /// for the block's near mask, its cell table from `p`'s plane on and its entry vector's
-    /// header, so that the second step reads them without waiting. A hint only.
+    /// header, so that the second step reads them without waiting. A hint only; returns the
+    /// site it found, for the second step.
     pub(crate) fn prefetch_insert_early(&self, p: Point) -> InsertSite {
         let site = InsertSite(self.stored_cell_of(p));
         let Some((b, c)) = site.0 else {
