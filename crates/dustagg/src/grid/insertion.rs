@@ -139,13 +139,8 @@ impl SpatialGrid {
         let last = BLOCK_CELLS - 1;
         let [x, y, z] = [cell[0] & last, cell[1] & last, cell[2] & last];
         if (1..last).contains(&x) && (1..last).contains(&y) && (1..last).contains(&z) {
-            // Inside its block (about two cells in five): rows y - 1 ..= y + 1 of cells
-            // x - 1 ..= x + 1 in planes z - 1 ..= z + 1.
-            let plane = (0b111 << (x - 1)) * (0x01_0101 << (BLOCK_CELLS * (y - 1)));
-            let z = z as usize;
-            for word in &mut self.near_mut(own)[z - 1..z + 2] {
-                *word |= plane;
-            }
+            // Inside its block (about two cells in five): one box, without the spans below.
+            self.mark_near_box(own, [x - 1, y - 1, z - 1], [x + 1, y + 1, z + 1]);
             return;
         }
         // Per axis, the blocks the neighbourhood reaches: (block offset, first and last local
@@ -168,17 +163,24 @@ impl SpatialGrid {
                     } else {
                         self.storage_of([cell[0] + bx, cell[1] + by, cell[2] + bz])
                     };
-                    // One byte a row: the row's bits, repeated in the bytes of rows y0..=y1
-                    // (a product of a byte and 0x01, 0x0101 or 0x010101 never carries).
-                    let row = ((1u64 << (x1 - x0 + 1)) - 1) << x0;
-                    let rows = [0x01, 0x0101, 0x01_0101][(y1 - y0) as usize] << (BLOCK_CELLS * y0);
-                    let plane = row * rows;
-                    let near = self.near_mut(b);
-                    for word in &mut near[z0 as usize..z1 as usize + 1] {
-                        *word |= plane;
-                    }
+                    self.mark_near_box(b, [x0, y0, z0], [x1, y1, z1]);
                 }
             }
+        }
+    }
+
+    /// Sets the near bits of the local cells `lower ..= upper` (at most three a side) of block
+    /// storage `b`: one masked OR per z-plane.
+    #[inline(always)]
+    fn mark_near_box(&mut self, b: u32, lower: CellCoord, upper: CellCoord) {
+        let ([x0, y0, z0], [x1, y1, z1]) = (lower, upper);
+        // One byte a row: the row's bits, repeated in the bytes of rows y0..=y1 (a product of
+        // a byte and 0x01, 0x0101 or 0x010101 never carries).
+        let row = ((1u64 << (x1 - x0 + 1)) - 1) << x0;
+        let rows = [0x01, 0x0101, 0x01_0101][(y1 - y0) as usize] << (BLOCK_CELLS * y0);
+        let plane = row * rows;
+        for word in &mut self.near_mut(b)[z0 as usize..z1 as usize + 1] {
+            *word |= plane;
         }
     }
 
