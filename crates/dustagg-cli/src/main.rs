@@ -61,6 +61,14 @@ enum Command {
     Paper(paper::PaperArgs),
 }
 
+/// The process's allocator: mimalloc, whose 2 MiB-aligned spans the kernel can back with
+/// transparent huge pages. A BPCA cast reads a few dozen lines from random places on the
+/// aggregate's surface, and with 4 KB pages each costs a page walk as well: BPCA of 3x10^7 and
+/// 10^8 grow 13-15% faster than on glibc's allocator (docs/performance.md, "Huge pages through
+/// the allocator").
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 fn main() -> ExitCode {
     // A file-size limit (`ulimit -f`) must make a write fail, so that it is reported and its
     // temporary file removed, rather than kill the process in the middle of it.
@@ -69,8 +77,6 @@ fn main() -> ExitCode {
     unsafe {
         libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
     }
-    // Before any thread starts: freed collision buffers go back to the system.
-    dustagg::allocator::return_large_blocks_when_freed();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(error) => return report_usage_error(error),

@@ -237,6 +237,17 @@ impl SpatialGrid {
         Ok(grid)
     }
 
+    /// Makes room for `additional` more points in the array of exact centres, if the system
+    /// grants it (a hint: the array grows as needed either way). A run that knows its final
+    /// size calls it once, so the array is never moved: an allocator that moves a large block
+    /// by copying it (mimalloc, unlike glibc's `mremap`) would otherwise hold the old and the
+    /// new array at once, which set the peak memory of BPCA 10^7 (60 bytes a monomer, 43
+    /// with the room made).
+    pub fn reserve(&mut self, additional: usize) {
+        // A refusal leaves the array as it was, to grow as it would have.
+        let _ = self.positions.try_reserve_exact(additional);
+    }
+
     /// Number of points stored.
     pub fn len(&self) -> usize {
         self.positions.len()

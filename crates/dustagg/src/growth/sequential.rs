@@ -457,6 +457,7 @@ impl SequentialGrowth {
     pub(crate) fn start(run: SequentialRun) -> Self {
         let size = run.source.size();
         let mut target = keeps_bound(&run, GrowingTarget::new(size == 1));
+        target.reserve(monomers_of(&run));
         for p in run.source.projectile(0).members {
             target.add(p);
         }
@@ -507,7 +508,8 @@ impl SequentialGrowth {
         }
         let target = GrowingTarget::restore(&state.positions, state.bookkeeping, size == 1)
             .map_err(|e| bad(e.to_string()))?;
-        let target = keeps_bound(&run, target);
+        let mut target = keeps_bound(&run, target);
+        target.reserve(monomers_of(&run).saturating_sub(state.positions.len()));
         let growing = Growing {
             target,
             events: EventLog {
@@ -663,6 +665,13 @@ fn keeps_bound(run: &SequentialRun, target: GrowingTarget) -> GrowingTarget {
         Some(steps) if steps.jumps() && !run.rotation => target.with_distance_bound(),
         _ => target,
     }
+}
+
+/// Monomers of the whole run `run`, or `usize::MAX` where that overflows (a room that is
+/// never granted).
+fn monomers_of(run: &SequentialRun) -> usize {
+    let monomers = total_events(run).saturating_mul(run.source.size() as u64);
+    usize::try_from(monomers).unwrap_or(usize::MAX)
 }
 
 /// Events (projectiles, the initial one included) of the whole run `run`.

@@ -113,6 +113,11 @@ impl GrowingTarget {
         })
     }
 
+    /// Makes room for `additional` more monomers where it pays ([`SpatialGrid::reserve`]).
+    pub(crate) fn reserve(&mut self, additional: usize) {
+        self.grid.reserve(additional);
+    }
+
     pub(crate) fn bookkeeping(&self) -> TargetBookkeeping {
         self.bookkeeping
     }
