@@ -61,11 +61,11 @@ enum Command {
     Paper(paper::PaperArgs),
 }
 
-/// The process's allocator: mimalloc, whose 2 MiB-aligned spans the kernel can back with
-/// transparent huge pages. A BPCA cast reads a few dozen lines from random places on the
-/// aggregate's surface, and with 4 KB pages each costs a page walk as well: BPCA of 3x10^7 and
-/// 10^8 grow 13-15% faster than on glibc's allocator (docs/performance.md, "Huge pages through
-/// the allocator").
+/// With the `mimalloc` feature, the process's allocator is mimalloc, whose 2 MiB-aligned spans
+/// the kernel can back with transparent huge pages: a BPCA cast reads a few dozen lines from
+/// random places on the aggregate's surface, and with 4 KB pages each costs a page walk as well
+/// (docs/performance.md, "Huge pages through the allocator").
+#[cfg(feature = "mimalloc")]
 #[global_allocator]
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
@@ -77,6 +77,8 @@ fn main() -> ExitCode {
     unsafe {
         libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
     }
+    // Before any thread starts: freed collision buffers go back to the system.
+    dustagg::allocator::return_large_blocks_when_freed();
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(error) => return report_usage_error(error),

@@ -31,12 +31,15 @@ fn peak_rss_bytes() -> Option<u64> {
     Some(line.split_whitespace().nth(1)?.parse::<u64>().ok()? * 1024)
 }
 
-/// The allocator of the `dustagg` command, so that the times and the peak memory measured are
-/// the ones it sees.
+/// The allocator of the `dustagg` command built with its `mimalloc` feature, with this
+/// crate's feature of that name.
+#[cfg(feature = "mimalloc")]
 #[global_allocator]
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
 fn main() {
+    // As the `dustagg` command does, so the peak memory measured is the one it sees.
+    dustagg::allocator::return_large_blocks_when_freed();
     let chosen: Vec<u64> = std::env::args()
         .skip(1)
         .filter_map(|a| a.parse().ok())

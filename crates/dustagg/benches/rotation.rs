@@ -30,12 +30,15 @@ fn run(params: &GrowthParams, projectile_size: u64) -> (f64, Vec<(u64, f64)>) {
     (wall, costs)
 }
 
-/// The allocator of the `dustagg` command, so that the times and the peak memory measured are
-/// the ones it sees.
+/// The allocator of the `dustagg` command built with its `mimalloc` feature, with this
+/// crate's feature of that name.
+#[cfg(feature = "mimalloc")]
 #[global_allocator]
 static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
 fn main() {
+    // As the `dustagg` command does, so the peak memory measured is the one it sees.
+    dustagg::allocator::return_large_blocks_when_freed();
     let scale = if std::env::args().any(|a| a == "x10") {
         10
     } else {

@@ -1,16 +1,17 @@
-//! glibc's allocator set up for runs that build and free buffers of tens of MB.
-//!
-//! The `dustagg` command and the benchmarks run on mimalloc instead (their
-//! `#[global_allocator]`), whose 2 MiB-aligned spans the kernel can back with transparent huge
-//! pages: BPCA of 10^8 grows 13% faster there. A program that uses the library on glibc's
-//! allocator (the Python package, for one) can call [`return_large_blocks_when_freed`].
+//! The process's allocator, set up for runs that build and free buffers of tens of MB.
 //!
 //! A collision's grid and distance bound (tens of MB each at 10^6 monomers) are freed when it
 //! ends. With glibc's default, the first such frees raise its mmap threshold (up to 32 MiB),
 //! and later buffers of that size stay in its heaps once freed, fragmenting them: DLCA of 2^20
 //! peaked 20-25 MiB higher. A fixed threshold maps every block of [`MMAP_THRESHOLD_BYTES`] or
 //! more on its own and returns it when freed (BPCA of 10^7 makes as many page faults either
-//! way).
+//! way). The `dustagg` command and the benchmarks call [`return_large_blocks_when_freed`];
+//! a program using the library chooses for itself.
+//!
+//! Built with their `mimalloc` features, the command and the benchmarks run on mimalloc
+//! instead, whose transparent huge pages make large BPCA runs faster and small or Brownian runs
+//! larger (docs/performance.md, "Huge pages through the allocator"). The library never sets
+//! an allocator.
 
 /// Blocks of this size and more are mapped on their own.
 pub const MMAP_THRESHOLD_BYTES: i32 = 1 << 20;

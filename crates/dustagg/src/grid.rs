@@ -241,8 +241,8 @@ impl SpatialGrid {
     /// grants it (a hint: the array grows as needed either way). A run that knows its final
     /// size calls it once, so the array is never moved: an allocator that moves a large block
     /// by copying it (mimalloc, unlike glibc's `mremap`) would otherwise hold the old and the
-    /// new array at once, which set the peak memory of BPCA 10^7 (60 bytes a monomer, 43
-    /// with the room made).
+    /// new array at once, which set the peak memory of BPCA 10^7 there (58 bytes a monomer,
+    /// 48 with the room made).
     pub fn reserve(&mut self, additional: usize) {
         // A refusal leaves the array as it was, to grow as it would have.
         let _ = self.positions.try_reserve_exact(additional);
