@@ -176,3 +176,25 @@ fn a_crowded_cell_moves_its_block_to_the_sparse_layout() {
         }
     }
 }
+
+/// `reserve` makes room for the exact centres a run will add (so a copying allocator never
+/// holds two arrays at once), and a room that cannot be granted is only a hint refused.
+#[test]
+fn reserve_makes_room_for_the_centres_to_come() {
+    let mut grid = SpatialGrid::new_compact();
+    let empty = grid.memory_bytes();
+    grid.reserve(100_000);
+    let room = 100_000 * std::mem::size_of::<Point>();
+    assert!(grid.memory_bytes() >= empty + room, "no room was made");
+    let start = grid.positions().as_ptr();
+    for i in 0..100_000 {
+        grid.insert(Point::new(
+            2.0 * (i % 50) as Real,
+            2.0 * (i / 50 % 50) as Real,
+            2.0 * (i / 2500) as Real,
+        ));
+    }
+    assert_eq!(grid.positions().as_ptr(), start, "the array moved");
+    grid.reserve(usize::MAX);
+    assert_eq!(grid.len(), 100_000);
+}
