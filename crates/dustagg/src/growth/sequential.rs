@@ -529,7 +529,7 @@ impl SequentialGrowth {
 
     /// Monomers of the finished run.
     pub(crate) fn total_work(&self) -> u64 {
-        total_events(&self.run) * self.run.source.size() as u64
+        total_monomers(&self.run)
     }
 
     /// Monomers placed so far.
@@ -667,11 +667,15 @@ fn keeps_bound(run: &SequentialRun, target: GrowingTarget) -> GrowingTarget {
     }
 }
 
-/// Monomers of the whole run `run`, or `usize::MAX` where that overflows (a room that is
-/// never granted).
+/// Monomers of the whole run `run` (saturating, for a run too large to grow anyway).
+fn total_monomers(run: &SequentialRun) -> u64 {
+    total_events(run).saturating_mul(run.source.size() as u64)
+}
+
+/// [`total_monomers`] as a room to reserve; `usize::MAX`, a room never granted, where it does
+/// not fit.
 fn monomers_of(run: &SequentialRun) -> usize {
-    let monomers = total_events(run).saturating_mul(run.source.size() as u64);
-    usize::try_from(monomers).unwrap_or(usize::MAX)
+    usize::try_from(total_monomers(run)).unwrap_or(usize::MAX)
 }
 
 /// Events (projectiles, the initial one included) of the whole run `run`.
