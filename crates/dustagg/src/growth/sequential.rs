@@ -506,10 +506,14 @@ impl SequentialGrowth {
                 total_events(&run)
             )));
         }
-        let target = GrowingTarget::restore(&state.positions, state.bookkeeping, size == 1)
-            .map_err(|e| bad(e.to_string()))?;
-        let mut target = keeps_bound(&run, target);
-        target.reserve(monomers_of(&run).saturating_sub(state.positions.len()));
+        let target = GrowingTarget::restore(
+            &state.positions,
+            state.bookkeeping,
+            size == 1,
+            monomers_of(&run),
+        )
+        .map_err(|e| bad(e.to_string()))?;
+        let target = keeps_bound(&run, target);
         let growing = Growing {
             target,
             events: EventLog {

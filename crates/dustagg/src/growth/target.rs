@@ -90,18 +90,21 @@ impl GrowingTarget {
         self.bound.as_ref()
     }
 
-    /// A target rebuilt from its monomers in insertion order and its saved bookkeeping;
+    /// A target rebuilt from its monomers in insertion order and its saved bookkeeping, with
+    /// room reserved for the `room` monomers it will hold in all ([`SpatialGrid::reserve`]);
     /// fails only if the positions overlap too heavily to index (a damaged checkpoint).
     pub(crate) fn restore(
         positions: &[Point],
         bookkeeping: TargetBookkeeping,
         compact: bool,
+        room: usize,
     ) -> Result<Self, crate::grid::GridFull> {
         let mut grid = if compact {
             SpatialGrid::new_compact()
         } else {
             SpatialGrid::new()
         };
+        grid.reserve(room);
         for p in positions {
             grid.try_insert(*p)?;
         }
