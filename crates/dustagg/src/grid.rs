@@ -27,6 +27,8 @@ use rustc_hash::FxHashMap;
 
 mod block;
 mod dense_index;
+mod huge_pages;
+use huge_pages::{advise_huge_pages, huge_page_vec, HugePageVec};
 mod insertion;
 pub(crate) use insertion::InsertSite;
 mod lookahead;
@@ -100,12 +102,12 @@ pub struct SpatialGrid {
     dense_index: Option<DenseBlockIndex>,
     /// Whether the grid keeps `dense_index` (from its first block on).
     index_densely: bool,
-    blocks: Vec<Block>,
-    dense: Vec<DenseBlock>,
+    blocks: HugePageVec<Block>,
+    dense: HugePageVec<DenseBlock>,
     /// The near masks of `dense`, index for index.
-    dense_masks: Vec<DenseMasks>,
+    dense_masks: HugePageVec<DenseMasks>,
     /// The cell tables of `dense`, plane by plane, index for index.
-    dense_planes: Vec<[DensePlane; NEAR_WORDS]>,
+    dense_planes: HugePageVec<[DensePlane; NEAR_WORDS]>,
     /// Monomers from which a block switches to the dense layout.
     dense_from: usize,
     lower: Point,
@@ -196,10 +198,10 @@ impl SpatialGrid {
             index_of_block: FxHashMap::default(),
             dense_index: None,
             index_densely: false,
-            blocks: Vec::new(),
-            dense: Vec::new(),
-            dense_masks: Vec::new(),
-            dense_planes: Vec::new(),
+            blocks: huge_page_vec(),
+            dense: huge_page_vec(),
+            dense_masks: huge_page_vec(),
+            dense_planes: huge_page_vec(),
             dense_from: DENSE_FROM,
             lower: Point::splat(Real::INFINITY),
             upper: Point::splat(Real::NEG_INFINITY),
@@ -245,7 +247,9 @@ impl SpatialGrid {
     /// 48 with the room made).
     pub fn reserve(&mut self, additional: usize) {
         // A refusal leaves the array as it was, to grow as it would have.
-        let _ = self.positions.try_reserve_exact(additional);
+        if self.positions.try_reserve_exact(additional).is_ok() {
+            advise_huge_pages(self.positions.spare_capacity_mut());
+        }
     }
 
     /// Number of points stored.

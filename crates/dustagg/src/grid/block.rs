@@ -1,6 +1,7 @@
 //! The storage of one block of a [`SpatialGrid`](super::SpatialGrid): its monomers as coarse
 //! entries sorted by cell, with the masks and cell tables that find a cell's run.
 
+use super::huge_pages::{huge_page_vec, HugePageVec};
 use super::{BLOCK_SIZE, CELLS_PER_BLOCK, NEAR_WORDS};
 use crate::math::{Real, Vector};
 
@@ -72,7 +73,7 @@ impl Entry {
 /// a block reads them first, and most of the cells and rows it tests are settled by them
 /// alone. (A dense block keeps its near mask apart, in [`DenseMasks`], and its occupied bits
 /// in its [`DensePlane`]s.)
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 #[repr(C)]
 pub(super) struct Block {
     /// Bit `c` is set when a monomer lies in the 3x3x3 neighbourhood of local cell `c`.
@@ -83,7 +84,19 @@ pub(super) struct Block {
     pub(super) rank_base: [u16; NEAR_WORDS],
     /// Index in `entries` of the first monomer of each occupied cell, in cell order.
     pub(super) offsets: Vec<u16>,
-    pub(super) entries: Vec<Entry>,
+    pub(super) entries: HugePageVec<Entry>,
+}
+
+impl Default for Block {
+    fn default() -> Self {
+        Self {
+            near: [0; NEAR_WORDS],
+            occupied: [0; NEAR_WORDS],
+            rank_base: [0; NEAR_WORDS],
+            offsets: Vec::new(),
+            entries: huge_page_vec(),
+        }
+    }
 }
 
 impl Block {
@@ -164,7 +177,7 @@ impl Block {
 /// of the three lives in an array of its own, index for index.
 #[derive(Clone, Debug)]
 pub(super) struct DenseBlock {
-    pub(super) entries: Vec<Entry>,
+    pub(super) entries: HugePageVec<Entry>,
 }
 
 /// The cell table of one z-plane (64 cells, `x + 8 y`) of a dense block, in one cache line:
@@ -260,7 +273,7 @@ pub(super) struct DenseMasks {
 /// than doubling it: a block's entries are most of the grid's memory, and doubling leaves a
 /// quarter of them unused on average. Inserting already shifts the block's tail, so the more
 /// frequent reallocations cost little.
-pub(super) fn insert_with_little_slack(entries: &mut Vec<Entry>, at: usize, entry: Entry) {
+pub(super) fn insert_with_little_slack(entries: &mut HugePageVec<Entry>, at: usize, entry: Entry) {
     if entries.len() == entries.capacity() {
         entries.reserve_exact((entries.len() / 8).max(8));
     }

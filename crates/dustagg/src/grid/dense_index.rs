@@ -8,6 +8,7 @@
 //! load. Fluffy aggregates, whose box is mostly empty, keep the hash map alone: the array is
 //! dropped as soon as it would hold more than [`MAX_SLOTS_PER_BLOCK`] slots per stored block.
 
+use super::huge_pages::{HugePageAllocator, HugePageVec};
 use super::{CellCoord, ABSENT};
 
 /// Largest ratio of array slots to stored blocks kept.
@@ -20,18 +21,16 @@ const MIN_SLOTS: usize = 1 << 15;
 pub(super) struct DenseBlockIndex {
     lower: [i64; 3],
     dims: [i64; 3],
-    slots: Vec<u32>,
+    slots: HugePageVec<u32>,
 }
 
 impl DenseBlockIndex {
     /// An index of the box from `lower` of `dims` blocks, all absent.
     fn with_box(lower: [i64; 3], dims: [i64; 3]) -> Self {
         let volume = (dims[0] * dims[1] * dims[2]) as usize;
-        Self {
-            lower,
-            dims,
-            slots: vec![ABSENT; volume],
-        }
+        let mut slots = HugePageVec::with_capacity_in(volume, HugePageAllocator);
+        slots.resize(volume, ABSENT);
+        Self { lower, dims, slots }
     }
 
     /// An empty index around `block`.

@@ -6,6 +6,7 @@ use super::block::{
     insert_with_little_slack, Block, DenseBlock, DenseMasks, DensePlane, Entry, MAX_DENSE_CELL,
 };
 use super::dense_index::DenseBlockIndex;
+use super::huge_pages::huge_page_vec;
 use super::{
     block_corner, block_key, block_of_cell, cell_of, local_index, prefetch_lines, CellCoord,
     GridFull, SpatialGrid, ABSENT, BLOCK_CELLS, CELLS_PER_BLOCK, DENSE_FLAG, NEAR_WORDS,
@@ -195,7 +196,7 @@ impl SpatialGrid {
         };
         let masks = DenseMasks { near: sparse.near };
         let dense = DenseBlock {
-            entries: std::mem::take(&mut sparse.entries),
+            entries: std::mem::replace(&mut sparse.entries, huge_page_vec()),
         };
         *sparse = Block::default();
         let index = u32::try_from(self.dense.len())
@@ -219,7 +220,7 @@ impl SpatialGrid {
         let planes = std::mem::take(&mut self.dense_planes[d]);
         let mut sparse = Block {
             near: self.dense_masks[d].near,
-            entries: std::mem::take(&mut self.dense[d].entries),
+            entries: std::mem::replace(&mut self.dense[d].entries, huge_page_vec()),
             ..Block::default()
         };
         let mut occupied_before = 0;
