@@ -8,10 +8,11 @@
 //! way). The `dustagg` command and the benchmarks call [`return_large_blocks_when_freed`];
 //! a program using the library chooses for itself.
 //!
-//! Built with their `mimalloc` features, the command and the benchmarks run on mimalloc
-//! instead, whose transparent huge pages make large BPCA runs faster and small or Brownian runs
-//! larger (docs/performance.md, "Huge pages through the allocator"). The library never sets
-//! an allocator.
+//! Whatever the process's allocator, a grid's block storage comes from mimalloc, for its
+//! transparent huge pages (module `grid::huge_pages`). Built with their `mimalloc` features,
+//! the command and the benchmarks run wholly on mimalloc instead, which makes small or
+//! Brownian runs larger (docs/performance.md, "Huge pages through the allocator"). The library
+//! never sets the process's allocator.
 
 /// Blocks of this size and more are mapped on their own.
 pub const MMAP_THRESHOLD_BYTES: i32 = 1 << 20;

@@ -19,6 +19,10 @@
 //!
 //! Compact grids look blocks up in a dense array over the blocks' box (module `dense_index`) as
 //! well as the hash map, one load instead of a probe of a table that outgrows the caches.
+//!
+//! The blocks' storage and the dense index come from mimalloc whatever the process's allocator,
+//! and a run that reserves its exact centres has them advised too (module `huge_pages`): on
+//! transparent huge pages a cast's random reads of a large grid do not walk the page tables.
 
 use crate::math::{floor_to_i64, Point, Real};
 use block::{Block, DenseBlock, DenseMasks, DensePlane, Entry};
@@ -28,7 +32,7 @@ use rustc_hash::FxHashMap;
 mod block;
 mod dense_index;
 mod huge_pages;
-use huge_pages::{advise_huge_pages, huge_page_vec, HugePageVec};
+use huge_pages::{advise_huge_pages, GridAllocator, GridVec};
 mod insertion;
 pub(crate) use insertion::InsertSite;
 mod lookahead;
@@ -85,6 +89,11 @@ fn prefetch_lines<T>(items: &[T]) {
     let _ = items;
 }
 
+/// Points a grid must expect ([`SpatialGrid::reserve`]) to keep its block storage on huge
+/// pages: about 170 MB of BPCA grid, some forty times the last-level cache that one process
+/// sees here.
+pub const HUGE_PAGES_FROM: usize = 1 << 22;
+
 /// Monomers from which a sparse block becomes a [`DenseBlock`], by default (unless a cell of
 /// it is crowded, see `MAX_DENSE_CELL`).
 const DENSE_FROM: usize = 64;
@@ -102,12 +111,14 @@ pub struct SpatialGrid {
     dense_index: Option<DenseBlockIndex>,
     /// Whether the grid keeps `dense_index` (from its first block on).
     index_densely: bool,
-    blocks: HugePageVec<Block>,
-    dense: HugePageVec<DenseBlock>,
+    blocks: GridVec<Block>,
+    dense: GridVec<DenseBlock>,
     /// The near masks of `dense`, index for index.
-    dense_masks: HugePageVec<DenseMasks>,
+    dense_masks: GridVec<DenseMasks>,
     /// The cell tables of `dense`, plane by plane, index for index.
-    dense_planes: HugePageVec<[DensePlane; NEAR_WORDS]>,
+    dense_planes: GridVec<[DensePlane; NEAR_WORDS]>,
+    /// Where new block storage comes from ([`SpatialGrid::reserve`]).
+    allocator: GridAllocator,
     /// Monomers from which a block switches to the dense layout.
     dense_from: usize,
     lower: Point,
@@ -198,10 +209,11 @@ impl SpatialGrid {
             index_of_block: FxHashMap::default(),
             dense_index: None,
             index_densely: false,
-            blocks: huge_page_vec(),
-            dense: huge_page_vec(),
-            dense_masks: huge_page_vec(),
-            dense_planes: huge_page_vec(),
+            blocks: GridVec::new_in(GridAllocator::Process),
+            dense: GridVec::new_in(GridAllocator::Process),
+            dense_masks: GridVec::new_in(GridAllocator::Process),
+            dense_planes: GridVec::new_in(GridAllocator::Process),
+            allocator: GridAllocator::Process,
             dense_from: DENSE_FROM,
             lower: Point::splat(Real::INFINITY),
             upper: Point::splat(Real::NEG_INFINITY),
@@ -245,10 +257,35 @@ impl SpatialGrid {
     /// by copying it (mimalloc, unlike glibc's `mremap`) would otherwise hold the old and the
     /// new array at once, which set the peak memory of BPCA 10^7 there (58 bytes a monomer,
     /// 48 with the room made).
+    ///
+    /// A grid told to expect [`HUGE_PAGES_FROM`] points or more puts its block storage on
+    /// transparent huge pages from then on, and asks for them for the reserved centres (module
+    /// `huge_pages`): BPCA of 10^8 grew 18% faster so. Smaller grids stay on the process's
+    /// allocator, where huge pages cost memory (24 MiB more at 10^6) and gain nothing measurable.
     pub fn reserve(&mut self, additional: usize) {
+        if self.len().saturating_add(additional) >= HUGE_PAGES_FROM {
+            self.use_huge_pages();
+        }
         // A refusal leaves the array as it was, to grow as it would have.
-        if self.positions.try_reserve_exact(additional).is_ok() {
+        if self.positions.try_reserve_exact(additional).is_ok()
+            && self.allocator == GridAllocator::HugePages
+        {
             advise_huge_pages(self.positions.spare_capacity_mut());
+        }
+    }
+
+    /// New block storage from mimalloc's huge pages. The arrays that are still empty are made
+    /// anew there; what is stored already stays where it is.
+    fn use_huge_pages(&mut self) {
+        self.allocator = GridAllocator::HugePages;
+        let allocator = self.allocator;
+        if self.blocks.is_empty() {
+            self.blocks = GridVec::new_in(allocator);
+        }
+        if self.dense.is_empty() {
+            self.dense = GridVec::new_in(allocator);
+            self.dense_masks = GridVec::new_in(allocator);
+            self.dense_planes = GridVec::new_in(allocator);
         }
     }
 

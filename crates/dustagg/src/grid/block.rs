@@ -1,7 +1,7 @@
 //! The storage of one block of a [`SpatialGrid`](super::SpatialGrid): its monomers as coarse
 //! entries sorted by cell, with the masks and cell tables that find a cell's run.
 
-use super::huge_pages::{huge_page_vec, HugePageVec};
+use super::huge_pages::{GridAllocator, GridVec};
 use super::{BLOCK_SIZE, CELLS_PER_BLOCK, NEAR_WORDS};
 use crate::math::{Real, Vector};
 
@@ -84,17 +84,18 @@ pub(super) struct Block {
     pub(super) rank_base: [u16; NEAR_WORDS],
     /// Index in `entries` of the first monomer of each occupied cell, in cell order.
     pub(super) offsets: Vec<u16>,
-    pub(super) entries: HugePageVec<Entry>,
+    pub(super) entries: GridVec<Entry>,
 }
 
-impl Default for Block {
-    fn default() -> Self {
+impl Block {
+    /// An empty block whose entries will come from `allocator`.
+    pub(super) fn new_in(allocator: GridAllocator) -> Self {
         Self {
             near: [0; NEAR_WORDS],
             occupied: [0; NEAR_WORDS],
             rank_base: [0; NEAR_WORDS],
             offsets: Vec::new(),
-            entries: huge_page_vec(),
+            entries: GridVec::new_in(allocator),
         }
     }
 }
@@ -177,7 +178,7 @@ impl Block {
 /// of the three lives in an array of its own, index for index.
 #[derive(Clone, Debug)]
 pub(super) struct DenseBlock {
-    pub(super) entries: HugePageVec<Entry>,
+    pub(super) entries: GridVec<Entry>,
 }
 
 /// The cell table of one z-plane (64 cells, `x + 8 y`) of a dense block, in one cache line:
@@ -273,7 +274,7 @@ pub(super) struct DenseMasks {
 /// than doubling it: a block's entries are most of the grid's memory, and doubling leaves a
 /// quarter of them unused on average. Inserting already shifts the block's tail, so the more
 /// frequent reallocations cost little.
-pub(super) fn insert_with_little_slack(entries: &mut HugePageVec<Entry>, at: usize, entry: Entry) {
+pub(super) fn insert_with_little_slack(entries: &mut GridVec<Entry>, at: usize, entry: Entry) {
     if entries.len() == entries.capacity() {
         entries.reserve_exact((entries.len() / 8).max(8));
     }

@@ -8,7 +8,7 @@
 //! load. Fluffy aggregates, whose box is mostly empty, keep the hash map alone: the array is
 //! dropped as soon as it would hold more than [`MAX_SLOTS_PER_BLOCK`] slots per stored block.
 
-use super::huge_pages::{HugePageAllocator, HugePageVec};
+use super::huge_pages::{GridAllocator, GridVec};
 use super::{CellCoord, ABSENT};
 
 /// Largest ratio of array slots to stored blocks kept.
@@ -21,22 +21,23 @@ const MIN_SLOTS: usize = 1 << 15;
 pub(super) struct DenseBlockIndex {
     lower: [i64; 3],
     dims: [i64; 3],
-    slots: HugePageVec<u32>,
+    slots: GridVec<u32>,
 }
 
 impl DenseBlockIndex {
-    /// An index of the box from `lower` of `dims` blocks, all absent.
-    fn with_box(lower: [i64; 3], dims: [i64; 3]) -> Self {
+    /// An index of the box from `lower` of `dims` blocks, all absent, in memory from
+    /// `allocator`.
+    fn with_box(lower: [i64; 3], dims: [i64; 3], allocator: GridAllocator) -> Self {
         let volume = (dims[0] * dims[1] * dims[2]) as usize;
-        let mut slots = HugePageVec::with_capacity_in(volume, HugePageAllocator);
+        let mut slots = GridVec::with_capacity_in(volume, allocator);
         slots.resize(volume, ABSENT);
         Self { lower, dims, slots }
     }
 
-    /// An empty index around `block`.
-    pub(super) fn around(block: CellCoord) -> Self {
+    /// An empty index around `block`, in memory from `allocator`.
+    pub(super) fn around(block: CellCoord, allocator: GridAllocator) -> Self {
         const SIDE: i64 = 16;
-        Self::with_box(block.map(|b| b - SIDE / 2), [SIDE; 3])
+        Self::with_box(block.map(|b| b - SIDE / 2), [SIDE; 3], allocator)
     }
 
     #[inline(always)]
@@ -98,7 +99,7 @@ impl DenseBlockIndex {
         if volume > (MAX_SLOTS_PER_BLOCK * stored.max(1)).max(MIN_SLOTS) {
             return None;
         }
-        let mut grown = Self::with_box(lower, dims);
+        let mut grown = Self::with_box(lower, dims, *self.slots.allocator());
         for z in 0..self.dims[2] {
             for y in 0..self.dims[1] {
                 let from = ((z * self.dims[1] + y) * self.dims[0]) as usize;
@@ -123,7 +124,7 @@ mod tests {
 
     #[test]
     fn grows_to_hold_every_block_and_keeps_what_it_held() {
-        let mut index = DenseBlockIndex::around([0, 0, 0]);
+        let mut index = DenseBlockIndex::around([0, 0, 0], GridAllocator::HugePages);
         let mut blocks = Vec::new();
         for (i, b) in (-30i64..30).step_by(7).enumerate() {
             let block = [b, -b / 2, b / 3];
@@ -139,7 +140,7 @@ mod tests {
 
     #[test]
     fn is_dropped_when_the_box_is_too_sparse() {
-        let index = DenseBlockIndex::around([0, 0, 0]);
+        let index = DenseBlockIndex::around([0, 0, 0], GridAllocator::Process);
         let index = index.set([0, 0, 0], 0, 1).expect("a small box is kept");
         assert!(index.set([100_000, 0, 0], 1, 2).is_none());
     }

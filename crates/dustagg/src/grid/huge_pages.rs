@@ -1,5 +1,5 @@
-//! `HugePageVec`: the grid's block storage in memory from mimalloc, whatever the process's
-//! allocator, so that a large grid lies on transparent huge pages.
+//! `GridAllocator`: where a grid's block storage lives. A large grid takes it from mimalloc,
+//! whatever the process's allocator, so that it lies on transparent huge pages.
 //!
 //! A BPCA cast reads a few dozen lines from random places of a grid of 0.4 GB (10^7 monomers)
 //! to 4 GB (10^8), and on 4 KB pages nearly every one of them also walks the page tables,
@@ -9,26 +9,41 @@
 //! heaps cannot be advised: a buffer advised in place is split in three mappings, and its next
 //! `mremap` fails and copies it to fresh 4 KB pages.
 //!
-//! Only the block storage (entries, cell tables, near masks, block headers, the dense block
-//! index) lives here. Everything else of a run stays on the process's allocator, because a
-//! huge page is resident whole once any byte of it is touched: with the whole process on
-//! mimalloc, small and Brownian runs grew by 16-65 MiB.
+//! Only the block storage (entries, cell tables, near masks, block records, the dense block
+//! index) comes from here, and only for a grid that expects many points
+//! ([`super::SpatialGrid::reserve`]): a huge page is resident whole once any byte of it is
+//! touched, and with the whole process on mimalloc small and Brownian runs grew by 16-65 MiB.
+//! The exact centres stay a `Vec` of the process's allocator, which the aggregate takes over
+//! without a copy; a large run advises them once their room is reserved
+//! ([`advise_huge_pages`]).
 
-use allocator_api2::alloc::{AllocError, Allocator, GlobalAlloc, Layout};
+use allocator_api2::alloc::{AllocError, Allocator, Global, GlobalAlloc, Layout};
 use mimalloc::MiMalloc;
 use std::ptr::NonNull;
 
-/// mimalloc as an allocator for containers (module docs). mimalloc is not set as the
-/// process's allocator by this: it serves only what is allocated through this value.
-#[derive(Clone, Copy, Debug, Default)]
-pub(crate) struct HugePageAllocator;
+/// Where a grid's block storage comes from: the process's allocator, or mimalloc for huge
+/// pages (module docs). Every vector keeps the value it was made with, so a grid that changes
+/// its choice returns each block to the allocator that gave it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) enum GridAllocator {
+    #[default]
+    Process,
+    /// mimalloc, which is not made the process's allocator by this: it serves only what is
+    /// allocated through this value.
+    HugePages,
+}
 
-// SAFETY: every block comes from `MiMalloc`'s `GlobalAlloc` methods with the layout the
-// container passes, and goes back to it with that layout; zero-sized requests get a dangling,
-// aligned pointer that is never passed to mimalloc.
-unsafe impl Allocator for HugePageAllocator {
+// SAFETY: `Process` forwards every call to `Global`, the process's allocator. `HugePages`
+// takes every block from `MiMalloc`'s `GlobalAlloc` methods with the layout the container
+// passes and gives it back to them with that layout; its zero-sized requests get a dangling,
+// aligned pointer that never reaches mimalloc. A vector's allocator value never changes, so
+// each block goes back where it came from.
+unsafe impl Allocator for GridAllocator {
     #[inline]
     fn allocate(&self, layout: Layout) -> Result<NonNull<[u8]>, AllocError> {
+        if *self == Self::Process {
+            return Global.allocate(layout);
+        }
         if layout.size() == 0 {
             let dangling = NonNull::new(std::ptr::without_provenance_mut::<u8>(layout.align()))
                 .ok_or(AllocError)?;
@@ -43,13 +58,19 @@ unsafe impl Allocator for HugePageAllocator {
 
     #[inline]
     unsafe fn deallocate(&self, ptr: NonNull<u8>, layout: Layout) {
-        if layout.size() != 0 {
-            // SAFETY: `ptr` was allocated by `MiMalloc` with `layout` (the trait's contract).
-            unsafe { MiMalloc.dealloc(ptr.as_ptr(), layout) };
+        match self {
+            // SAFETY: the trait's contract: `ptr` is a live block of `layout` from this value.
+            Self::Process => unsafe { Global.deallocate(ptr, layout) },
+            Self::HugePages if layout.size() != 0 => {
+                // SAFETY: as above, and `MiMalloc` gave every non-empty block of `HugePages`.
+                unsafe { MiMalloc.dealloc(ptr.as_ptr(), layout) };
+            }
+            Self::HugePages => {}
         }
     }
 
-    /// mimalloc's `realloc`, which grows a block in place where it can.
+    /// The process allocator's `realloc`, or mimalloc's, which grow a block in place where
+    /// they can (glibc remaps a large one).
     #[inline]
     unsafe fn grow(
         &self,
@@ -57,6 +78,10 @@ unsafe impl Allocator for HugePageAllocator {
         old_layout: Layout,
         new_layout: Layout,
     ) -> Result<NonNull<[u8]>, AllocError> {
+        if *self == Self::Process {
+            // SAFETY: the trait's contract, passed on.
+            return unsafe { Global.grow(ptr, old_layout, new_layout) };
+        }
         if old_layout.size() == 0 || old_layout.align() != new_layout.align() {
             let new = self.allocate(new_layout)?;
             // SAFETY: the old block holds `old_layout.size() <= new_layout.size()` bytes and
@@ -71,9 +96,9 @@ unsafe impl Allocator for HugePageAllocator {
             }
             return Ok(new);
         }
-        // SAFETY: `ptr` is a live block of `old_layout` from `MiMalloc`, and the new size is
-        // non-zero and, rounded to the alignment, does not overflow (the caller made
-        // `new_layout`).
+        // SAFETY: `ptr` is a live, non-empty block of `old_layout` from `MiMalloc`, and the
+        // new size is non-zero and, rounded to the alignment, does not overflow (the caller
+        // made `new_layout`).
         let p = unsafe { MiMalloc.realloc(ptr.as_ptr(), old_layout, new_layout.size()) };
         NonNull::new(p)
             .map(|p| NonNull::slice_from_raw_parts(p, new_layout.size()))
@@ -111,14 +136,8 @@ pub(crate) fn advise_huge_pages<T>(buffer: &[std::mem::MaybeUninit<T>]) {
     let _ = buffer;
 }
 
-/// A `Vec` in memory from [`HugePageAllocator`].
-pub(crate) type HugePageVec<T> = allocator_api2::vec::Vec<T, HugePageAllocator>;
-
-/// An empty [`HugePageVec`].
-#[inline]
-pub(crate) fn huge_page_vec<T>() -> HugePageVec<T> {
-    HugePageVec::new_in(HugePageAllocator)
-}
+/// A `Vec` of a grid's block storage, in memory from its [`GridAllocator`].
+pub(crate) type GridVec<T> = allocator_api2::vec::Vec<T, GridAllocator>;
 
 #[cfg(test)]
 mod tests {
@@ -131,19 +150,28 @@ mod tests {
 
     #[test]
     fn growth_keeps_the_contents_and_the_alignment() {
-        let mut lines: HugePageVec<Line> = huge_page_vec();
-        let mut small: HugePageVec<u16> = huge_page_vec();
+        for allocator in [GridAllocator::Process, GridAllocator::HugePages] {
+            vectors_keep_their_contents(allocator);
+        }
+    }
+
+    fn vectors_keep_their_contents(allocator: GridAllocator) {
+        let mut lines: GridVec<Line> = GridVec::new_in(allocator);
+        let mut small: GridVec<u16> = GridVec::new_in(allocator);
         for i in 0..20_000u64 {
             lines.push(Line([i; 8]));
             assert_eq!(lines.as_ptr() as usize % 64, 0, "after {i} lines");
             small.insert(small.len() / 2, i as u16);
         }
-        assert!(lines.iter().enumerate().all(|(i, l)| *l == Line([i as u64; 8])));
+        assert!(lines
+            .iter()
+            .enumerate()
+            .all(|(i, l)| *l == Line([i as u64; 8])));
         let mut sorted: Vec<u16> = small.iter().copied().collect();
         sorted.sort_unstable();
         assert!(sorted.iter().enumerate().all(|(i, &v)| v == i as u16));
         // Growing by an eighth, as the blocks' entries do, and from nothing.
-        let mut entries: HugePageVec<[u16; 5]> = huge_page_vec();
+        let mut entries: GridVec<[u16; 5]> = GridVec::new_in(allocator);
         for i in 0..5000u16 {
             if entries.len() == entries.capacity() {
                 entries.reserve_exact((entries.len() / 8).max(8));
@@ -156,10 +184,10 @@ mod tests {
         assert_eq!(copy.len(), 5000);
         assert_eq!(copy[4999], [4999; 5]);
         // Zero-sized values and empty vectors never reach mimalloc.
-        let mut units: HugePageVec<()> = huge_page_vec();
+        let mut units: GridVec<()> = GridVec::new_in(allocator);
         units.push(());
         assert_eq!(units.len(), 1);
-        let empty: HugePageVec<Line> = HugePageVec::with_capacity_in(0, HugePageAllocator);
+        let empty: GridVec<Line> = GridVec::with_capacity_in(0, allocator);
         assert_eq!(empty.as_ptr() as usize % 64, 0);
     }
 
@@ -171,8 +199,14 @@ mod tests {
             buffer.reserve_exact(1 << 19);
             advise_huge_pages(buffer.spare_capacity_mut());
             buffer.extend(0..1000);
-            assert!(buffer[..len].iter().enumerate().all(|(i, &v)| v == i as u64));
-            assert!(buffer[len..].iter().enumerate().all(|(i, &v)| v == i as u64));
+            assert!(buffer[..len]
+                .iter()
+                .enumerate()
+                .all(|(i, &v)| v == i as u64));
+            assert!(buffer[len..]
+                .iter()
+                .enumerate()
+                .all(|(i, &v)| v == i as u64));
         }
     }
 }

@@ -6,7 +6,7 @@ use super::block::{
     insert_with_little_slack, Block, DenseBlock, DenseMasks, DensePlane, Entry, MAX_DENSE_CELL,
 };
 use super::dense_index::DenseBlockIndex;
-use super::huge_pages::huge_page_vec;
+use super::huge_pages::GridVec;
 use super::{
     block_corner, block_key, block_of_cell, cell_of, local_index, prefetch_lines, CellCoord,
     GridFull, SpatialGrid, ABSENT, BLOCK_CELLS, CELLS_PER_BLOCK, DENSE_FLAG, NEAR_WORDS,
@@ -195,10 +195,11 @@ impl SpatialGrid {
             return b;
         };
         let masks = DenseMasks { near: sparse.near };
+        let allocator = *sparse.entries.allocator();
         let dense = DenseBlock {
-            entries: std::mem::replace(&mut sparse.entries, huge_page_vec()),
+            entries: std::mem::replace(&mut sparse.entries, GridVec::new_in(allocator)),
         };
-        *sparse = Block::default();
+        *sparse = Block::new_in(allocator);
         let index = u32::try_from(self.dense.len())
             .ok()
             .filter(|&i| i < DENSE_FLAG - 1)
@@ -218,10 +219,11 @@ impl SpatialGrid {
     fn make_sparse(&mut self, block: CellCoord, b: u32) -> u32 {
         let d = (b & !DENSE_FLAG) as usize;
         let planes = std::mem::take(&mut self.dense_planes[d]);
+        let allocator = *self.dense[d].entries.allocator();
         let mut sparse = Block {
             near: self.dense_masks[d].near,
-            entries: std::mem::replace(&mut self.dense[d].entries, huge_page_vec()),
-            ..Block::default()
+            entries: std::mem::replace(&mut self.dense[d].entries, GridVec::new_in(allocator)),
+            ..Block::new_in(allocator)
         };
         let mut occupied_before = 0;
         for (z, plane) in planes.iter().enumerate() {
@@ -246,7 +248,7 @@ impl SpatialGrid {
     /// Keeps the dense index in step with the hash map: `block` has storage `storage`.
     fn record_storage(&mut self, block: CellCoord, storage: u32) {
         if self.index_densely && self.index_of_block.len() == 1 && self.dense_index.is_none() {
-            self.dense_index = Some(DenseBlockIndex::around(block));
+            self.dense_index = Some(DenseBlockIndex::around(block, self.allocator));
         }
         if let Some(index) = self.dense_index.take() {
             if index.get(block) == storage {
@@ -293,7 +295,7 @@ impl SpatialGrid {
                     .expect("SpatialGrid holds at most 2^31 sparse blocks")
             });
         if index as usize == next {
-            self.blocks.push(Block::default());
+            self.blocks.push(Block::new_in(self.allocator));
         }
         self.record_storage(block_of_cell(cell), index);
         index

@@ -198,3 +198,80 @@ fn reserve_makes_room_for_the_centres_to_come() {
     grid.reserve(usize::MAX);
     assert_eq!(grid.len(), 100_000);
 }
+
+/// A grid told to expect `HUGE_PAGES_FROM` points takes new block storage from the huge-page
+/// allocator, keeps what it stored before where it was, and answers queries as a grid that
+/// never switched does; a grid that expects fewer stays on the process's allocator.
+#[test]
+fn a_large_reservation_moves_new_storage_to_huge_pages() {
+    use super::huge_pages::GridAllocator;
+    let point = |i: usize| {
+        Point::new(
+            2.0 * (i % 40) as Real,
+            2.0 * (i / 40 % 40) as Real,
+            2.0 * (i / 1600) as Real,
+        )
+    };
+    let mut small = SpatialGrid::new_compact();
+    small.reserve(HUGE_PAGES_FROM - 1);
+    small.insert(point(0));
+    assert_eq!(small.allocator, GridAllocator::Process);
+    assert_eq!(*small.dense[0].entries.allocator(), GridAllocator::Process);
+
+    let mut switched = SpatialGrid::new_compact();
+    let mut plain = SpatialGrid::new_compact();
+    for i in 0..3000 {
+        switched.insert(point(i));
+        plain.insert(point(i));
+    }
+    let before = switched.dense.len();
+    switched.reserve(HUGE_PAGES_FROM);
+    assert_eq!(switched.allocator, GridAllocator::HugePages);
+    for i in 3000..20_000 {
+        switched.insert(point(i));
+        plain.insert(point(i));
+    }
+    let allocators: Vec<_> = (0..switched.dense.len())
+        .map(|d| *switched.dense[d].entries.allocator())
+        .collect();
+    assert!(allocators[..before]
+        .iter()
+        .all(|&a| a == GridAllocator::Process));
+    assert!(allocators[before..]
+        .iter()
+        .all(|&a| a == GridAllocator::HugePages));
+    assert!(allocators.len() > before);
+    assert_eq!(switched.positions(), plain.positions());
+    let mut rng = crate::rng::event_stream(5, crate::rng::StreamKind::Analysis, 0);
+    for _ in 0..2000 {
+        use rand::RngExt;
+        let q = Point::new(
+            rng.random_range(-3.0..83.0),
+            rng.random_range(-3.0..83.0),
+            rng.random_range(-3.0..27.0),
+        );
+        assert_eq!(
+            switched.nearest_within(q, 3.0),
+            plain.nearest_within(q, 3.0)
+        );
+        let mut a = Vec::new();
+        let mut b = Vec::new();
+        switched.for_each_within(q, 4.5, |i, _| a.push(i));
+        plain.for_each_within(q, 4.5, |i, _| b.push(i));
+        assert_eq!(a, b);
+        let direction = crate::math::Vector::new(
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+            rng.random_range(0.1..1.0),
+        )
+        .normalize();
+        let origin = q - direction * 40.0;
+        let hit = crate::query::sphere_cast(&switched, origin, direction, 100.0);
+        assert_eq!(
+            hit,
+            crate::query::sphere_cast(&plain, origin, direction, 100.0)
+        );
+    }
+    let copy = switched.clone();
+    assert_eq!(copy.positions(), plain.positions());
+}

@@ -76,7 +76,7 @@ type Grown = (Vec<Point>, Option<Vec<Real>>, Vec<u64>);
 
 /// The overlap index of a fixed cluster.
 enum Index {
-    Unit(SpatialGrid),
+    Unit(Box<SpatialGrid>),
     Spheres(SphereGrid),
 }
 
@@ -138,7 +138,7 @@ impl Cluster {
     fn index(&mut self, largest: Option<Real>) -> &Index {
         if self.index.is_none() {
             self.index = Some(match largest {
-                None => Index::Unit(SpatialGrid::from_points(&self.positions)),
+                None => Index::Unit(Box::new(SpatialGrid::from_points(&self.positions))),
                 Some(a) => {
                     let mut grid = SphereGrid::new(a);
                     for (x, r) in self.positions.iter().zip(&self.radii) {
