@@ -260,7 +260,7 @@ impl SpatialGrid {
     ///
     /// A grid told to expect [`HUGE_PAGES_FROM`] points or more puts its block storage on
     /// transparent huge pages from then on, and asks for them for the reserved centres (module
-    /// `huge_pages`): BPCA of 10^8 grew 18% faster so. Smaller grids stay on the process's
+    /// `huge_pages`): BPCA of 10^8 grew 18-25% faster so. Smaller grids stay on the process's
     /// allocator, where huge pages cost memory (24 MiB more at 10^6) and gain nothing measurable.
     pub fn reserve(&mut self, additional: usize) {
         if self.len().saturating_add(additional) >= HUGE_PAGES_FROM {
