@@ -20,9 +20,10 @@
 //! Compact grids look blocks up in a dense array over the blocks' box (module `dense_index`) as
 //! well as the hash map, one load instead of a probe of a table that outgrows the caches.
 //!
-//! The blocks' storage and the dense index come from mimalloc whatever the process's allocator,
-//! and a run that reserves its exact centres has them advised too (module `huge_pages`): on
-//! transparent huge pages a cast's random reads of a large grid do not walk the page tables.
+//! A grid that expects [`HUGE_PAGES_FROM`] points or more takes its blocks' storage and dense
+//! index from mimalloc whatever the process's allocator, and has its reserved exact centres
+//! advised too (module `huge_pages`): on transparent huge pages a cast's random reads of a
+//! large grid do not walk the page tables.
 
 use crate::math::{floor_to_i64, Point, Real};
 use block::{Block, DenseBlock, DenseMasks, DensePlane, Entry};

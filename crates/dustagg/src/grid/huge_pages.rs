@@ -107,11 +107,11 @@ unsafe impl Allocator for GridAllocator {
 }
 
 /// Asks the kernel to back the whole 2 MiB pages inside `buffer` with transparent huge pages
-/// (`madvise(MADV_HUGEPAGE)`): for a large buffer of the process's allocator that will not move,
-/// such as the exact centres once their final number is reserved. Call it before the pages are
-/// first written, which is when the kernel gives them. A hint only, and nothing off Linux with glibc. (A
-/// buffer that glibc later moves with `mremap` is split by the advice, so the move fails and
-/// copies it instead, which is slower but correct.)
+/// (`madvise(MADV_HUGEPAGE)`): for a large buffer of the process's allocator that will not
+/// move, such as the exact centres once their final number is reserved. Call it before the
+/// pages are first written, which is when the kernel gives them. A hint only, and nothing off
+/// Linux with glibc. (A buffer that glibc later moves with `mremap` is split by the advice, so
+/// the move fails and copies it instead, which is slower but correct.)
 pub(crate) fn advise_huge_pages<T>(buffer: &[std::mem::MaybeUninit<T>]) {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     {

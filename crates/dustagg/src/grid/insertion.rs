@@ -194,12 +194,12 @@ impl SpatialGrid {
         let Some(planes) = sparse.dense_planes() else {
             return b;
         };
-        let masks = DenseMasks { near: sparse.near };
         let allocator = *sparse.entries.allocator();
+        let sparse = std::mem::replace(sparse, Block::new_in(allocator));
+        let masks = DenseMasks { near: sparse.near };
         let dense = DenseBlock {
-            entries: std::mem::replace(&mut sparse.entries, GridVec::new_in(allocator)),
+            entries: sparse.entries,
         };
-        *sparse = Block::new_in(allocator);
         let index = u32::try_from(self.dense.len())
             .ok()
             .filter(|&i| i < DENSE_FLAG - 1)
