@@ -9,10 +9,10 @@
 //! a program using the library chooses for itself.
 //!
 //! Whatever the process's allocator, a grid that expects 2^22 points or more takes its block
-//! storage from mimalloc, for its transparent huge pages (module `grid::huge_pages`). Built with their `mimalloc` features,
-//! the command and the benchmarks run wholly on mimalloc instead, which makes small or
-//! Brownian runs larger (docs/performance.md, "Huge pages through the allocator"). The library
-//! never sets the process's allocator.
+//! storage from mimalloc, for its transparent huge pages (module `grid::huge_pages`). Built
+//! with their `mimalloc` features, the command and the benchmarks run wholly on mimalloc
+//! instead, which makes small or Brownian runs larger (docs/performance.md, "Huge pages
+//! through the allocator"). The library never sets the process's allocator.
 
 /// Blocks of this size and more are mapped on their own.
 pub const MMAP_THRESHOLD_BYTES: i32 = 1 << 20;
